@@ -28,6 +28,21 @@ target_include_directories(gyro_test_common INTERFACE "${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(gyro_test_common INTERFACE GLM_ENABLE_EXPERIMENTAL)
 gyro_detect_float128(gyro_test_common)
 
+# long double in the typed suites (support/scalar_types.hpp). The optimized gates turn it off: x87
+# long double arithmetic is the same at every -O level and -march, so its cases there repeat the
+# Debug gates' results.
+option(GYRO_TEST_LONG_DOUBLE "Run the typed test suites for long double too" ON)
+if(GYRO_TEST_LONG_DOUBLE)
+    target_compile_definitions(gyro_test_common INTERFACE GYRO_TEST_LONG_DOUBLE=1)
+else()
+    target_compile_definitions(gyro_test_common INTERFACE GYRO_TEST_LONG_DOUBLE=0)
+endif()
+
+# Debug builds compile the unit tests at the Debug flags (-O0: half the compile time of -O1, and
+# the sanitizers see every load) but the property suites, which run 10^5..10^6 cases each, at
+# GYRO_PROPERTY_DEBUG_FLAGS, so the README's test command does not spend its time there.
+set(GYRO_PROPERTY_DEBUG_FLAGS "-O1" CACHE STRING "Extra flags of the property tests in Debug builds")
+
 # Precompiled header: GoogleTest and the standard headers the tests use. gtest.h is the most
 # expensive header of every test file (more than all of gyro's); compiled once per build here, each
 # test target reuses it. Only gtest and the standard library are in it, never gyro or GLM, so a test
@@ -60,6 +75,12 @@ if(GYRO_TEST_PCH)
         <vector>)
 endif()
 
+# ON: every GoogleTest case is a CTest test of its own ("<executable>.<Suite>.<Case>", found when
+# ctest runs), so `ctest -R` picks single cases. OFF: one CTest test per executable, running all its
+# cases in one process. The CI gates other than `test` use OFF: a process per case costs more than
+# most cases (under ASan, a third of the gate's test time was process start-up).
+option(GYRO_TEST_EACH_CASE "One CTest test per GoogleTest case (OFF: one per executable)" ON)
+
 option(GYRO_BUILD_PROPERTY_TESTS "Build the *_property_test executables (label property)" ON)
 
 # gyro_add_gtest(<source> <target> [NO_PCH])
@@ -78,7 +99,16 @@ function(gyro_add_gtest source target)
 
     add_executable(${target} "${source}")
     target_link_libraries(${target} PRIVATE gyro_test_common GTest::gtest_main)
-    if(GYRO_TEST_PCH AND NOT "NO_PCH" IN_LIST ARGN)
+    set(_use_pch ${GYRO_TEST_PCH})
+    if("NO_PCH" IN_LIST ARGN)
+        set(_use_pch OFF)
+    endif()
+    if(label STREQUAL "property" AND GYRO_PROPERTY_DEBUG_FLAGS AND CMAKE_BUILD_TYPE STREQUAL "Debug")
+        separate_arguments(_property_flags UNIX_COMMAND "${GYRO_PROPERTY_DEBUG_FLAGS}")
+        target_compile_options(${target} PRIVATE ${_property_flags})
+        set(_use_pch OFF) # the PCH was built at the Debug -O level (GCC rejects it at another)
+    endif()
+    if(_use_pch)
         target_precompile_headers(${target} REUSE_FROM gyro_test_pch)
     endif()
     # Only the property runs take CI's slice of the random streams (support/property.hpp): a unit
@@ -88,12 +118,17 @@ function(gyro_add_gtest source target)
     else()
         set(_slice_env ENVIRONMENT GYRO_PROPERTY_SLICE=0)
     endif()
-    gtest_discover_tests(
-        ${target}
-        TEST_PREFIX "${target}."
-        DISCOVERY_MODE PRE_TEST
-        DISCOVERY_TIMEOUT 120
-        PROPERTIES LABELS ${label} TIMEOUT ${timeout} ${_slice_env})
+    if(GYRO_TEST_EACH_CASE)
+        gtest_discover_tests(
+            ${target}
+            TEST_PREFIX "${target}."
+            DISCOVERY_MODE PRE_TEST
+            DISCOVERY_TIMEOUT 120
+            PROPERTIES LABELS ${label} TIMEOUT ${timeout} ${_slice_env})
+    else()
+        add_test(NAME ${target} COMMAND ${target})
+        set_tests_properties(${target} PROPERTIES LABELS ${label} TIMEOUT ${timeout} ${_slice_env})
+    endif()
 endfunction()
 
 file(GLOB _gyro_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
@@ -117,9 +152,15 @@ if(TARGET batch_test)
     if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
         include(CheckCXXCompilerFlag)
         check_cxx_compiler_flag(-march=native GYRO_HAVE_MARCH_NATIVE)
+        string(TOUPPER "${CMAKE_BUILD_TYPE}" _config)
         if(GYRO_HAVE_MARCH_NATIVE)
-            gyro_add_gtest(batch_test.cpp batch_native_test NO_PCH)
-            target_compile_options(batch_native_test PRIVATE -march=native)
+            if("${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_config}}" MATCHES "-march=native")
+                # The whole build is -march=native: batch_test is the native path already.
+                message(STATUS "gyro: batch_test takes the -march=native path; no batch_native_test")
+            else()
+                gyro_add_gtest(batch_test.cpp batch_native_test NO_PCH)
+                target_compile_options(batch_native_test PRIVATE -march=native)
+            endif()
             if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64|i.86")
                 gyro_add_gtest(batch_test.cpp batch_native_avx2_test NO_PCH)
                 target_compile_options(batch_native_avx2_test PRIVATE -march=native)

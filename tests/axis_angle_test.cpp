@@ -8,6 +8,7 @@
 #include "support/conversions_reference.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,7 +23,7 @@ using namespace gyro_test;
 
 template <class T> class AxisAngle : public ::testing::Test {};
 template <class T> class RotationVector : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(AxisAngle, Scalars, );
 TYPED_TEST_SUITE(RotationVector, Scalars, );
 

@@ -9,6 +9,7 @@
 
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -76,7 +77,7 @@ template <class T> class batch_typed : public ::testing::Test {
 protected:
     void SetUp() override { GYRO_SKIP_UNLESS_CPU_RUNS_THIS_BINARY(); }
 };
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(batch_typed, scalar_types, );
 
 /// Lengths that hit every block size (16, 8, 4, 2 and the 5-vector blocks), every tail, the switch

@@ -4,6 +4,7 @@
 // GYRO_PROPERTY_SCALE=k for k times as many.
 #include "support/complex_checks.hpp"
 #include "support/property.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,7 @@ namespace {
 using namespace gyro_test;
 
 template <class T> class complex_accuracy : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(complex_accuracy, scalar_types, );
 
 constexpr std::size_t base_cases = 100000;

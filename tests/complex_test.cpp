@@ -8,6 +8,7 @@
 #include "support/contraction.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -25,7 +26,7 @@ using gyro::mat2;
 using gyro::vec2;
 
 template <class T> class Complex : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Complex, scalar_types, );
 
 template <class T> T max_abs_diff(complex<T> a, complex<T> b) {

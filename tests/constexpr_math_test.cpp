@@ -13,6 +13,7 @@
 #include <gyro/quat.hpp>
 
 #include "support/nan_max.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gtest/gtest.h>
 
@@ -147,7 +148,7 @@ template <class T, fn F> double worst_ulps(const char* name) {
 }
 
 template <class T> class ConstexprMath : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(ConstexprMath, Scalars, );
 
 template <class T> double bound(double for_float_double, double for_long_double) {

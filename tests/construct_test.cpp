@@ -8,6 +8,7 @@
 #include "support/interpolate_reference.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -28,7 +29,7 @@ using gyro::quat;
 using gyro::vec3;
 
 template <class T> class Construct : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Construct, scalar_types, );
 
 template <class T> bool all_nan(quat<T> q) {

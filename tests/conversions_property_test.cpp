@@ -11,6 +11,7 @@
 #include "support/property.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -24,7 +25,7 @@ using namespace gyro;
 using namespace gyro_test;
 
 template <class T> class Conversions : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Conversions, Scalars, );
 
 std::size_t cases() { return property_cases(100000); }

@@ -15,6 +15,7 @@
 #include "support/rigid_reference.hpp"
 #include "support/rigid_samples.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <glm/glm.hpp>
@@ -36,10 +37,10 @@ using gyro::screw;
 using gyro::vec3;
 
 template <class T> class DualQuat : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(DualQuat, scalar_types, );
 template <class T> class DualQuatGlm : public ::testing::Test {};
-using glm_types = ::testing::Types<float, double>;
+using glm_types = gyro_test::float_and_double;
 TYPED_TEST_SUITE(DualQuatGlm, glm_types, );
 
 template <class T> T vec_error(vec3<T> a, vec3<T> b) { return gyro::length(a - b); }

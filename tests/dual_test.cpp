@@ -15,6 +15,7 @@
 #include "support/contraction.hpp"
 #include "support/dual.hpp"
 #include "support/nan_max.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gtest/gtest.h>
 
@@ -85,7 +86,7 @@ std::vector<vec3<L>> test_rotation_vectors() {
 
 // ---- 1. everything instantiates, and the values are those of the plain scalar ----------------------
 template <class T> class DualAlgebra : public ::testing::Test {};
-using Bases = ::testing::Types<float, double, long double>;
+using Bases = gyro_test::scalar_types;
 TYPED_TEST_SUITE(DualAlgebra, Bases, );
 
 TYPED_TEST(DualAlgebra, values_equal_the_plain_scalar_results_bit_for_bit) {

@@ -2,6 +2,7 @@
 // quaternion, in-place use, non-unit quaternions; text with NaN, ±∞, −0, out-of-range numbers,
 // garbage and trailing characters — one test per row of docs/edge_cases.md.
 #include "support/edge_cases.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gyro/batch.hpp>
 #include <gyro/io.hpp>
@@ -22,7 +23,7 @@ using namespace gyro_test::edge;
 
 template <class T> class EdgeBatch : public ::testing::Test {};
 template <class T> class EdgeIo : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeBatch, Scalars, );
 TYPED_TEST_SUITE(EdgeIo, Scalars, );
 

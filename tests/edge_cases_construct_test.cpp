@@ -2,6 +2,7 @@
 // rotation_between and look_rotation; degenerate random generators; half turns in swing–twist; empty,
 // zero-weight, NaN and zero-quaternion means — one test per row of docs/edge_cases.md.
 #include "support/edge_cases.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gyro/construct.hpp>
 
@@ -18,7 +19,7 @@ using namespace gyro;
 using namespace gyro_test::edge;
 
 template <class T> class EdgeConstruct : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeConstruct, Scalars, );
 
 /// A generator that always returns the same value (its minimum or its maximum).

@@ -2,6 +2,7 @@
 // zero, NaN, ±∞, denormal and huge input — one test per row of docs/edge_cases.md, checking exactly
 // the documented answer (bit for bit where the doc says "exactly").
 #include "support/edge_cases.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +19,7 @@ template <class T> class EdgeScalar : public ::testing::Test {};
 template <class T> class EdgeVec : public ::testing::Test {};
 template <class T> class EdgeMat : public ::testing::Test {};
 template <class T> class EdgeComplex : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeScalar, Scalars, );
 TYPED_TEST_SUITE(EdgeVec, Scalars, );
 TYPED_TEST_SUITE(EdgeMat, Scalars, );

@@ -3,6 +3,7 @@
 // averages; empty groups; identity, half turns, zero and non-finite input for MRPs and Gibbs
 // vectors — one test per row of docs/edge_cases.md.
 #include "support/edge_cases.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gyro/construct.hpp>
 #include <gyro/estimate.hpp>
@@ -20,7 +21,7 @@ using namespace gyro_test::edge;
 
 template <class T> class EdgeEstimate : public ::testing::Test {};
 template <class T> class EdgeMrp : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeEstimate, Scalars, );
 TYPED_TEST_SUITE(EdgeMrp, Scalars, );
 

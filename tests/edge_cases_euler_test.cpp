@@ -3,6 +3,7 @@
 // quaternions, non-rotation matrices, invalid convention values and names — one test per row of
 // docs/edge_cases.md, checking exactly the documented answer.
 #include "support/edge_cases.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@ using namespace gyro;
 using namespace gyro_test::edge;
 
 template <class T> class EdgeEuler : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeEuler, Scalars, );
 
 template <class T> euler_angles<T> E(T a, T b, T c) { return {a, b, c}; }

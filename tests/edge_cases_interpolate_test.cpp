@@ -2,6 +2,7 @@
 // quaternions, t outside [0, 1], dt = 0, empty keyframe arrays — one test per row of
 // docs/edge_cases.md, checking exactly the documented answer.
 #include "support/edge_cases.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gyro/interpolate.hpp>
 
@@ -16,7 +17,7 @@ using namespace gyro;
 using namespace gyro_test::edge;
 
 template <class T> class EdgeInterpolate : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeInterpolate, Scalars, );
 
 template <class T> quat<T> qa() { return normalize(Q<T>(1, 2, -3, 4)); }

@@ -2,6 +2,7 @@
 // denormal and huge components, non-unit input, q versus −q, half turns, and matrices that are not
 // rotations — one test per row of docs/edge_cases.md, checking exactly the documented answer.
 #include "support/edge_cases.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@ using namespace gyro;
 using namespace gyro_test::edge;
 
 template <class T> class EdgeQuat : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeQuat, Scalars, );
 
 template <class T> mat3<T> diag(T a, T b, T c) {

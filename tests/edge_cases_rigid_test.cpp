@@ -3,6 +3,7 @@
 // non-unit input, 4×4 matrices with scale, shear or a projection row — one test per row of
 // docs/edge_cases.md, checking exactly the documented answer.
 #include "support/edge_cases.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gyro/dual_quat.hpp>
 #include <gyro/lie.hpp>
@@ -26,7 +27,7 @@ template <class T> class EdgeRigid : public ::testing::Test {};
 template <class T> class EdgeDualQuat : public ::testing::Test {};
 template <class T> class EdgeSE3 : public ::testing::Test {};
 template <class T> class EdgeSkin : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeMat4, Scalars, );
 TYPED_TEST_SUITE(EdgeRigid, Scalars, );
 TYPED_TEST_SUITE(EdgeDualQuat, Scalars, );

@@ -2,6 +2,7 @@
 // angles, axes and rotation vectors; reflections, singular, scaled and rank-deficient matrices —
 // one test per row of docs/edge_cases.md, checking exactly the documented answer.
 #include "support/edge_cases.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@ using namespace gyro_test::edge;
 template <class T> class EdgeRotationMatrix : public ::testing::Test {};
 template <class T> class EdgeAxisAngle : public ::testing::Test {};
 template <class T> class EdgeLie : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeRotationMatrix, Scalars, );
 TYPED_TEST_SUITE(EdgeAxisAngle, Scalars, );
 TYPED_TEST_SUITE(EdgeLie, Scalars, );

@@ -11,6 +11,7 @@
 // (assert_test checks that they fire); without assertions every input is used.
 // Prints one "[gyro-sweep]" line per function: the number of hostile inputs it was given.
 #include "support/edge_cases.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gyro/gyro.hpp>
 
@@ -344,7 +345,7 @@ template <class T> struct sweep {
 };
 
 template <class T> class EdgeSweep : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeSweep, Scalars, );
 
 TYPED_TEST(EdgeSweep, every_public_function_gives_nan_for_nan_and_no_plausible_value_for_garbage) {

@@ -1,6 +1,8 @@
 // Edge cases of gyro/track.hpp (docs/edge_cases.md § track.hpp): invalid data, no key and one key,
 // NaN and infinite times, keys that flip sign, half-turn steps, repeated keys, the B-spline's
 // invalid inputs. float and double.
+#include "support/scalar_types.hpp"
+
 #include <gyro/track.hpp>
 
 #include <gtest/gtest.h>
@@ -16,7 +18,7 @@ using gyro::quat;
 using gyro::vec3;
 
 template <class T> class EdgeTrack : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double>;
+using scalar_types = gyro_test::float_and_double;
 TYPED_TEST_SUITE(EdgeTrack, scalar_types, );
 
 template <class T> bool all_nan(quat<T> q) {

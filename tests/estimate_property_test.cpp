@@ -8,6 +8,7 @@
 #include "support/property.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,7 @@ namespace {
 using namespace gyro_test;
 
 template <class T> class EstimateProperty : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EstimateProperty, scalar_types, );
 
 TYPED_TEST(EstimateProperty, align_matches_the_exact_minimizer_to_a_few_eps_times_the_condition) {

@@ -11,6 +11,7 @@
 #include "support/estimate_reference.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -26,7 +27,7 @@ using gyro::quat;
 using gyro::vec3;
 
 template <class T> class Estimate : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Estimate, scalar_types, );
 
 template <class T> bool bits_equal(T a, T b) { return !(a < b || b < a) && !(a != a) && !(b != b); }

@@ -1,6 +1,6 @@
 // Accuracy of gyro/euler.hpp against the higher-precision reference (tests/support/
-// euler_reference.hpp) on >= 10^5 random rotations per convention, all 24 conventions, float and
-// double (long double: 10^4, its reference being software __float128): Euler → quaternion and
+// euler_reference.hpp) on random rotations, all 24 conventions, float, double and long double (the
+// counts per convention are at cases_per_convention below): Euler → quaternion and
 // matrix, quaternion and matrix → Euler, the round trips quat → euler → quat and
 // matrix → euler → matrix, the middle angle (worst, mean |error|, rms, and the mean *signed* error:
 // no bias), gimbal lock at 0, 1e-15 … 1e-5 from the singular values, gimbal_lock_distance. Each
@@ -9,6 +9,7 @@
 #include "support/euler_reference.hpp"
 #include "support/property.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gyro/euler.hpp>
@@ -29,14 +30,12 @@ using gyro::mat3;
 using gyro::quat;
 using namespace gyro_test;
 
-/// Random cases per convention and scale unit: 10^5 for float (long double reference), 2.5·10^4
-/// for double (the __float128 reference is software floating point: this one suite took most of the
-/// property run's time) and 10^4 for long double. At CI's total scale of 5 that is 1.2·10^7 float
-/// and 3·10^6 double conversions per direction over the 24 conventions.
+/// Random cases per convention and scale unit: 5·10^4 for float (long double reference), 10^4
+/// for double and long double (their __float128 reference is software floating point: this one
+/// suite took most of the property run's time). At CI's total scale of 5 that is 6·10^6 float and
+/// 1.2·10^6 double conversions per direction over the 24 conventions.
 template <class T> std::size_t cases_per_convention() {
-    return property_cases(std::is_same_v<T, float>    ? 100000
-                          : std::is_same_v<T, double> ? 25000
-                                                      : 10000);
+    return property_cases(std::is_same_v<T, float> ? 50000 : 10000);
 }
 std::string conv_name(euler_convention c) { return std::string(gyro::name(c)); }
 std::uint64_t seed_of(euler_convention c, std::uint64_t k) {
@@ -64,7 +63,7 @@ template <class T> constexpr double bias_bound() {
 }
 
 template <class T> class euler_accuracy : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(euler_accuracy, scalar_types, );
 
 TYPED_TEST(euler_accuracy, to_quat_and_to_matrix_of_random_triples_match_the_definition) {

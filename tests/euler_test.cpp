@@ -5,6 +5,7 @@
 // conventions, failure policy, gimbal_lock_distance and nearest_euler.
 #include "support/euler_reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gyro/euler.hpp>
@@ -163,7 +164,7 @@ static_assert(gyro::nearest_euler<euler_convention::intrinsic_zyx>(cx_e,
 
 // ---- typed tests -----------------------------------------------------------------------------------
 template <class T> class Euler : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Euler, Scalars, );
 
 TYPED_TEST(Euler, identity_converts_exactly_in_every_convention) {

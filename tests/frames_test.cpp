@@ -12,6 +12,7 @@
 
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -35,7 +36,7 @@ using gyro::vec3;
 namespace cs = gyro::coordinate_systems;
 
 template <class T> class Frames : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Frames, scalar_types, );
 
 constexpr std::array<coordinate_system, 11> all_systems = {

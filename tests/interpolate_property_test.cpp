@@ -9,6 +9,7 @@
 #include "support/property.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -28,7 +29,7 @@ using gyro::quat;
 using gyro::vec3;
 
 template <class T> class InterpolateProperty : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(InterpolateProperty, scalar_types, );
 
 /// Fewer cases where the reference is __float128 (software arithmetic).

@@ -6,6 +6,7 @@
 
 #include "support/dual.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gtest/gtest.h>
 
@@ -47,7 +48,7 @@ template <class T> bool same_bits(const mat3<T>& a, const mat3<T>& b) {
 }
 
 template <class T> class Io : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Io, Scalars, );
 
 // ---- the format ------------------------------------------------------------------------------------

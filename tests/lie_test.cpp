@@ -19,6 +19,7 @@
 #include "support/reference.hpp"
 #include "support/rigid_reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -33,7 +34,7 @@ using namespace gyro;
 using namespace gyro_test;
 
 template <class T> class Lie : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Lie, Scalars, );
 
 // ---- reference Jacobians (R precision) -----------------------------------------------------------

@@ -10,6 +10,7 @@
 #include "support/property.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <glm/glm.hpp>
@@ -26,10 +27,10 @@ using gyro::vec3;
 using gyro::vec4;
 
 template <class T> class Mat4 : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Mat4, scalar_types, );
 template <class T> class Mat4Glm : public ::testing::Test {};
-using glm_types = ::testing::Types<float, double>;
+using glm_types = gyro_test::float_and_double;
 TYPED_TEST_SUITE(Mat4Glm, glm_types, );
 
 template <class T> bool same(T a, T b) {

@@ -5,6 +5,7 @@
 
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -22,7 +23,7 @@ using gyro::vec2;
 using gyro::vec3;
 
 template <class T> class Mat : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Mat, scalar_types, );
 
 template <class T> mat3<T> sample() { return mat3<T>::from_rows(1, 2, 3, 4, 5, 6, 7, 8, 10); }

@@ -6,6 +6,7 @@
 #include "support/property.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -22,7 +23,7 @@ using gyro::quat;
 using gyro::vec3;
 
 template <class T> class Mrp : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Mrp, scalar_types, );
 
 /// Random rotations, the edge set (half turns, π − δ, tiny angles) and small rotation vectors.

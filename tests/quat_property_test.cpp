@@ -5,6 +5,7 @@
 // asserts the docs/targets.md target. Set GYRO_PROPERTY_SCALE=k to run k times as many random cases.
 #include "support/property.hpp"
 #include "support/quat_checks.hpp"
+#include "support/scalar_types.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@ namespace {
 using namespace gyro_test;
 
 template <class T> class quat_accuracy : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(quat_accuracy, scalar_types, );
 
 constexpr std::size_t base_cases = 100000;

@@ -9,6 +9,7 @@
 #include "support/quat_checks.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -27,7 +28,7 @@ using gyro::quat;
 using gyro::vec3;
 
 template <class T> class Quat : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Quat, scalar_types, );
 
 constexpr std::size_t unit_cases = 10000;

@@ -8,6 +8,7 @@
 #include "support/conversions_reference.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -23,7 +24,7 @@ using namespace gyro;
 using namespace gyro_test;
 
 template <class T> class RotationMatrix : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(RotationMatrix, Scalars, );
 
 constexpr std::size_t unit_cases = 10000;

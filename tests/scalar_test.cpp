@@ -4,6 +4,7 @@
 #include <gyro/scalar.hpp>
 
 #include "support/reference.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -18,7 +19,7 @@ using namespace gyro_test;
 namespace d = gyro::detail;
 
 template <class T> class Scalar : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Scalar, scalar_types, );
 
 TYPED_TEST(Scalar, pi_constants_are_the_nearest_values_of_T) {

@@ -12,6 +12,7 @@
 #include "support/reference.hpp"
 #include "support/rigid_reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <glm/glm.hpp>
@@ -34,10 +35,10 @@ using gyro::rigid;
 using gyro::vec3;
 
 template <class T> class Skin : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Skin, scalar_types, );
 template <class T> class SkinGlm : public ::testing::Test {};
-using glm_types = ::testing::Types<float, double>;
+using glm_types = gyro_test::float_and_double;
 TYPED_TEST_SUITE(SkinGlm, glm_types, );
 
 template <class T> struct mesh {

@@ -7,6 +7,7 @@
 #include <gyro/track.hpp>
 
 #include "support/reference.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
@@ -29,7 +30,7 @@ using LQ = rquat<L>;
 using LV = rvec3<L>;
 
 template <class T> class Track : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double>;
+using scalar_types = gyro_test::float_and_double;
 TYPED_TEST_SUITE(Track, scalar_types, );
 
 template <class T> bool same_bits(quat<T> a, quat<T> b) {

@@ -2,6 +2,7 @@
 // 10⁵ random inputs plus the edge cases: the checks of tests/support/vec_checks.hpp at full size
 // (vec_test runs them on 10⁴). Set GYRO_PROPERTY_SCALE=k for k times as many.
 #include "support/property.hpp"
+#include "support/scalar_types.hpp"
 #include "support/vec_checks.hpp"
 
 #include <gtest/gtest.h>
@@ -13,7 +14,7 @@ namespace {
 using namespace gyro_test;
 
 template <class T> class vec_accuracy : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(vec_accuracy, scalar_types, );
 
 constexpr std::size_t base_cases = 100000;

@@ -10,6 +10,7 @@
 #include "support/contraction.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 #include "support/vec_checks.hpp"
 
@@ -26,7 +27,7 @@ using gyro::vec2;
 using gyro::vec3;
 
 template <class T> class Vec : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double, long double>;
+using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Vec, scalar_types, );
 
 template <class T> bool all_nan(vec3<T> v) {

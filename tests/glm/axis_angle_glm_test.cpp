@@ -17,6 +17,7 @@
 #include "support/glm_compat.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -32,7 +33,7 @@ using namespace gyro;
 using namespace gyro_test;
 
 template <class T> class AxisAngleGlm : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(AxisAngleGlm, Scalars, );
 
 constexpr std::size_t cases = 20000;

@@ -20,6 +20,7 @@
 #include "support/interpolate_reference.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <glm/glm.hpp>
@@ -40,7 +41,7 @@ using gyro::quat;
 using gyro::vec3;
 
 template <class T> class ConstructGlm : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double>;
+using scalar_types = gyro_test::float_and_double;
 TYPED_TEST_SUITE(ConstructGlm, scalar_types, );
 
 /// b at angle `angle` from unit a about a perpendicular axis, built in long double.

@@ -12,6 +12,7 @@
 #include "support/euler_reference.hpp"
 #include "support/glm_compat.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <gyro/euler.hpp>
@@ -83,7 +84,7 @@ double matrix_reconstruction(euler_convention c, const mat3<T>& m, euler_angles<
 }
 
 template <class T> class EulerGlm : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
+using Scalars = gyro_test::float_and_double;
 TYPED_TEST_SUITE(EulerGlm, Scalars, );
 
 TYPED_TEST(EulerGlm, the_12_euler_angle_builders_are_the_intrinsic_conventions) {

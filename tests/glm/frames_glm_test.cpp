@@ -7,6 +7,7 @@
 
 #include "support/glm_compat.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <glm/glm.hpp>
@@ -26,7 +27,7 @@ using gyro::quat;
 using gyro::vec3;
 
 template <class T> class FramesGlm : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double>;
+using scalar_types = gyro_test::float_and_double;
 TYPED_TEST_SUITE(FramesGlm, scalar_types, );
 
 TYPED_TEST(FramesGlm,

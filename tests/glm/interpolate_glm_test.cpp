@@ -19,6 +19,7 @@
 #include "support/interpolate_reference.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <glm/glm.hpp>
@@ -37,7 +38,7 @@ using gyro::quat;
 using gyro::vec3;
 
 template <class T> class InterpolateGlm : public ::testing::Test {};
-using scalar_types = ::testing::Types<float, double>;
+using scalar_types = gyro_test::float_and_double;
 TYPED_TEST_SUITE(InterpolateGlm, scalar_types, );
 
 template <class T> quat<T> flip_to(quat<T> a, quat<T> b) { return gyro::dot(a, b) < T(0) ? -b : b; }

@@ -12,6 +12,7 @@
 #include "support/glm_compat.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <glm/glm.hpp>
@@ -34,7 +35,7 @@ using gyro::quat;
 using gyro::vec3;
 
 template <class T> class QuatGlm : public ::testing::Test {};
-using glm_types = ::testing::Types<float, double>;
+using glm_types = gyro_test::float_and_double;
 TYPED_TEST_SUITE(QuatGlm, glm_types, );
 
 constexpr std::size_t cases = 10000;

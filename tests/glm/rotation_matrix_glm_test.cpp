@@ -22,6 +22,7 @@
 #include "support/glm_compat.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -40,7 +41,7 @@ using namespace gyro;
 using namespace gyro_test;
 
 template <class T> class RotationMatrixGlm : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double, long double>;
+using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(RotationMatrixGlm, Scalars, );
 
 constexpr std::size_t cases = 20000;

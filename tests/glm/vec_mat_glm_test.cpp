@@ -10,6 +10,7 @@
 #include "support/glm_compat.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
 
 #include <glm/glm.hpp>
@@ -33,7 +34,7 @@ using gyro::vec2;
 using gyro::vec3;
 
 template <class T> class VecMatGlm : public ::testing::Test {};
-using glm_types = ::testing::Types<float, double>;
+using glm_types = gyro_test::float_and_double;
 TYPED_TEST_SUITE(VecMatGlm, glm_types, );
 
 constexpr std::size_t cases = 10000;

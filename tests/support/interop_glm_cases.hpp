@@ -13,6 +13,7 @@
 #include <gyro/quat.hpp>
 
 #include "support/samples.hpp"
+#include "support/scalar_types.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -28,7 +29,7 @@ namespace gyro_interop_test {
 using namespace gyro;
 
 template <class T> class InteropGlm : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
+using Scalars = gyro_test::float_and_double;
 TYPED_TEST_SUITE(InteropGlm, Scalars, );
 
 template <class T> bool same_bits(T a, T b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
