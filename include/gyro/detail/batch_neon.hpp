@@ -56,27 +56,12 @@ struct neon_f64 {
 };
 #endif
 
-template <class K> struct neon_matrix {
-    typename K::reg m[9]; // row-major, broadcast
-    explicit neon_matrix(const mat3<typename K::scalar>& a) noexcept {
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c)
-                m[3 * r + c] = K::set1(a(r, c));
-    }
-    void apply(typename K::reg x, typename K::reg y, typename K::reg z, typename K::reg& ox,
-               typename K::reg& oy, typename K::reg& oz) const noexcept {
-        ox = K::fmadd(m[2], z, K::fmadd(m[1], y, K::mul(m[0], x)));
-        oy = K::fmadd(m[5], z, K::fmadd(m[4], y, K::mul(m[3], x)));
-        oz = K::fmadd(m[8], z, K::fmadd(m[7], y, K::mul(m[6], x)));
-    }
-};
-
 template <class K>
 inline void neon_rotate_aos(const mat3<typename K::scalar>& m, const vec3<typename K::scalar>* in,
                             vec3<typename K::scalar>* out, std::size_t n) noexcept {
     using T = typename K::scalar;
     static_assert(sizeof(vec3<T>) == 3 * sizeof(T), "vec3<T> must be three packed scalars");
-    const neon_matrix<K> mr(m);
+    const matrix_regs<K> mr(m);
     const T* src = reinterpret_cast<const T*>(in);
     T* dst = reinterpret_cast<T*>(out);
     std::size_t i = 0;
@@ -96,7 +81,7 @@ inline void neon_rotate_soa(const mat3<typename K::scalar>& m, const typename K:
                             typename K::scalar* ox, typename K::scalar* oy, typename K::scalar* oz,
                             std::size_t n) noexcept {
     using T = typename K::scalar;
-    const neon_matrix<K> mr(m);
+    const matrix_regs<K> mr(m);
     std::size_t i = 0;
     for (; i + K::lanes <= n; i += K::lanes) {
         typename K::reg rx, ry, rz;

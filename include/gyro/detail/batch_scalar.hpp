@@ -2,7 +2,8 @@
 //
 // These loops define what the batch functions compute; the SIMD paths (batch_x86.hpp,
 // batch_neon.hpp) use them for short tails and are tested against them. See batch.hpp for the
-// conventions.
+// conventions. Also here, being free of intrinsics: matrix_regs, the broadcast matrix both SIMD
+// paths multiply with.
 //
 // Includes: ../quat.hpp, batch_isa.hpp, <cstddef>, <type_traits>.
 #pragma once
@@ -167,3 +168,27 @@ GYRO_DETAIL_BATCH_OPAQUE inline void multiply_scalar(const quat<T>* a, const qua
 } // namespace GYRO_BATCH_ISA_NS
 } // namespace detail
 } // namespace gyro
+
+namespace gyro::detail::simd {
+inline namespace GYRO_BATCH_ISA_NS { // see batch_isa.hpp
+
+/// A 3×3 matrix broadcast for a SIMD kernel K (batch_x86.hpp, batch_neon.hpp): every entry in a
+/// register of its own, row-major (m[3r + c] = M(r, c)), and the product with the x, y, z registers
+/// of K::lanes vectors: each output row is M(r,0)·x + M(r,1)·y + M(r,2)·z, left to right.
+template <class K> struct matrix_regs {
+    typename K::reg m[9];
+    explicit matrix_regs(const mat3<typename K::scalar>& a) noexcept {
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+                m[3 * r + c] = K::set1(a(r, c));
+    }
+    void apply(typename K::reg x, typename K::reg y, typename K::reg z, typename K::reg& ox,
+               typename K::reg& oy, typename K::reg& oz) const noexcept {
+        ox = K::fmadd(m[2], z, K::fmadd(m[1], y, K::mul(m[0], x)));
+        oy = K::fmadd(m[5], z, K::fmadd(m[4], y, K::mul(m[3], x)));
+        oz = K::fmadd(m[8], z, K::fmadd(m[7], y, K::mul(m[6], x)));
+    }
+};
+
+} // namespace GYRO_BATCH_ISA_NS
+} // namespace gyro::detail::simd

@@ -342,21 +342,6 @@ struct sse2_f64 {
 
 // ---- the drivers --------------------------------------------------------------------------------
 
-template <class K> struct matrix_regs {
-    typename K::reg m[9]; // row-major: m[3r + c] = M(r, c), broadcast
-    explicit matrix_regs(const mat3<typename K::scalar>& a) noexcept {
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c)
-                m[3 * r + c] = K::set1(a(r, c));
-    }
-    void apply(typename K::reg x, typename K::reg y, typename K::reg z, typename K::reg& ox,
-               typename K::reg& oy, typename K::reg& oz) const noexcept {
-        ox = K::fmadd(m[2], z, K::fmadd(m[1], y, K::mul(m[0], x)));
-        oy = K::fmadd(m[5], z, K::fmadd(m[4], y, K::mul(m[3], x)));
-        oz = K::fmadd(m[8], z, K::fmadd(m[7], y, K::mul(m[6], x)));
-    }
-};
-
 /// How many leading elements of `size` bytes to skip so that p becomes 64-byte aligned, or
 /// `limit` when no such count below 64 exists (p not aligned to the scalar).
 template <class T>
