@@ -27,7 +27,7 @@ add_library(gyro_dev_flags INTERFACE)
 # gyro_strict_warnings: warnings that gyro's *headers* must not raise in users' builds, although
 # gyro's own test code may (tests compare floating-point values exactly on purpose, thousands of
 # times): -Wfloat-equal, and Clang's -Wcomma. tests/CMakeLists.txt links it to gyro_header_check
-# (every public header on its own) and to the edge-case tests (tests/edge_cases_*_test.cpp, which
+# (every public header on its own) and to the edge-case tests (tests/*_edge_test.cpp, which
 # instantiate every public function for float, double and long double), so a new `x == y` on
 # floating-point values in the library fails the build. Intended exact comparisons in the library
 # go through gyro::detail::exact_eq / is_zero (scalar.hpp).

@@ -135,9 +135,10 @@ file(GLOB _gyro_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp"
 foreach(source IN LISTS _gyro_tests)
     get_filename_component(name "${source}" NAME_WE)
     gyro_add_gtest("${source}" ${name})
-    # The edge-case tests instantiate every public function: the library must be clean there under
-    # the strict warnings of cmake/gyroDevFlags.cmake (-Wfloat-equal, Clang's -Wcomma).
-    if(name MATCHES "^edge_cases_")
+    # The edge-case tests (tests/<header>_edge_test.cpp, one per public header) instantiate every
+    # public function: the library must be clean there under the strict warnings of
+    # cmake/gyroDevFlags.cmake (-Wfloat-equal, Clang's -Wcomma).
+    if(name MATCHES "_edge_test$")
         target_link_libraries(${name} PRIVATE gyro_strict_warnings)
     endif()
 endforeach()

@@ -1,6 +1,6 @@
 # cmake -DDOC=docs/edge_cases.md -DTESTS=tests -P tests/edge_cases_doc_check.cmake
 # Every `Suite.case` that docs/edge_cases.md names must be a TEST/TYPED_TEST of
-# tests/edge_cases_*_test.cpp, and every such test must be named in the doc.
+# tests/*_edge_test.cpp, and every such test must be named in the doc.
 cmake_minimum_required(VERSION 3.23)
 file(READ "${DOC}" doc)
 string(REGEX MATCHALL "`Edge[A-Za-z]+\\.[a-z0-9_]+`" doc_refs "${doc}")
@@ -11,7 +11,7 @@ foreach(ref IN LISTS doc_refs)
 endforeach()
 list(REMOVE_DUPLICATES documented)
 
-file(GLOB sources "${TESTS}/edge_cases_*_test.cpp")
+file(GLOB sources "${TESTS}/*_edge_test.cpp")
 set(defined)
 foreach(source IN LISTS sources)
     file(READ "${source}" text)
@@ -27,13 +27,13 @@ endforeach()
 set(bad 0)
 foreach(name IN LISTS documented)
     if(NOT name IN_LIST defined)
-        message("docs/edge_cases.md names ${name}, which no tests/edge_cases_*_test.cpp defines")
+        message("docs/edge_cases.md names ${name}, which no tests/*_edge_test.cpp defines")
         set(bad 1)
     endif()
 endforeach()
 foreach(name IN LISTS defined)
     if(NOT name IN_LIST documented)
-        message("${name} (tests/edge_cases_*_test.cpp) is not named in docs/edge_cases.md")
+        message("${name} (tests/*_edge_test.cpp) is not named in docs/edge_cases.md")
         set(bad 1)
     endif()
 endforeach()

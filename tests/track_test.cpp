@@ -2,7 +2,7 @@
 // forms; the cursor), the C²-continuous rotation_spline against an independent long double
 // implementation of scipy's RotationSpline math, its continuity and its derivatives against finite
 // differences, the cumulative B-spline's derivatives and continuity, and Kochanek–Bartels squad
-// tangents (interpolate.hpp). Edge cases are in edge_cases_track_test.cpp.
+// tangents (interpolate.hpp). Edge cases are in track_edge_test.cpp.
 #include <gyro/gyro.hpp> // the umbrella includes track.hpp: no clash with the other headers
 #include <gyro/track.hpp>
 

@@ -42,10 +42,10 @@ foreach(target conversions euler interpolate parse)
                          TIMEOUT 300 ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endforeach()
 
-# The NaN/Inf sweep (tests/edge_cases_sweep_test.cpp) again under Clang's UndefinedBehaviorSanitizer,
+# The NaN/Inf sweep (tests/gyro_edge_test.cpp) again under Clang's UndefinedBehaviorSanitizer,
 # which, unlike GCC's, also checks float→int conversions: part of the fuzz label.
-if(TARGET edge_cases_sweep_test)
-    add_dependencies(gyro_fuzzers edge_cases_sweep_test)
-    add_test(NAME fuzz.sweep_under_clang_sanitizers COMMAND edge_cases_sweep_test --gtest_brief=1)
+if(TARGET gyro_edge_test)
+    add_dependencies(gyro_fuzzers gyro_edge_test)
+    add_test(NAME fuzz.sweep_under_clang_sanitizers COMMAND gyro_edge_test --gtest_brief=1)
     set_tests_properties(fuzz.sweep_under_clang_sanitizers PROPERTIES LABELS fuzz TIMEOUT 300)
 endif()

@@ -1,7 +1,8 @@
-// tests/support/edge_cases.hpp — helpers of the edge-case tests (tests/edge_cases_*_test.cpp) and
-// of the NaN/Inf sweep: the components of every gyro value as an array, "all NaN" / "any NaN" /
-// "all finite" over them, bit-exact comparison that tells −0 from +0, and the hostile scalar values
-// (NaN, ±∞, ±0, denormals, the smallest normal, huge, the largest finite) the sweep combines.
+// tests/support/edge_cases.hpp — helpers of the edge-case tests (tests/<header>_edge_test.cpp) and
+// of the NaN/Inf sweep (tests/gyro_edge_test.cpp): the components of every gyro value as an array,
+// "all NaN" / "any NaN" / "all finite" over them, bit-exact comparison that tells −0 from +0, and
+// the hostile scalar values (NaN, ±∞, ±0, denormals, the smallest normal, huge, the largest finite)
+// the sweep combines.
 //
 // docs/edge_cases.md lists every documented answer and the test that checks it.
 //
@@ -82,6 +83,10 @@ template <class X> bool same_bits(const X& a, const X& b) {
     for (std::size_t i = 0; i < pa.size(); ++i)
         if (!same_scalar(pa[i], pb[i])) return false;
     return true;
+}
+/// The 3×3 identity bit for bit (+0 off the diagonal, not −0).
+template <class T> inline bool is_identity_exactly(const gyro::mat3<T>& m) {
+    return same_bits(m, gyro::mat3<T>::identity());
 }
 /// Largest |a_i − b_i| over the components, as a T (NaN if any component is NaN).
 template <class X> auto max_diff(const X& a, const X& b) {

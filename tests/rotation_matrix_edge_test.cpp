@@ -1,13 +1,12 @@
-// Edge cases of rotation_matrix.hpp, axis_angle.hpp and lie.hpp: NaN, ±∞, zero, denormal and huge
-// angles, axes and rotation vectors; reflections, singular, scaled and rank-deficient matrices —
-// one test per row of docs/edge_cases.md, checking exactly the documented answer.
+// Edge cases of rotation_matrix.hpp: NaN, ±∞, zero, denormal and huge angles, axes and rotation
+// vectors; reflections, singular, scaled and rank-deficient matrices — one test per row of
+// docs/edge_cases.md, checking exactly the documented answer.
 #include "support/edge_cases.hpp"
 #include "support/scalar_types.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <type_traits>
 
 namespace {
@@ -16,21 +15,14 @@ using namespace gyro;
 using namespace gyro_test::edge;
 
 template <class T> class EdgeRotationMatrix : public ::testing::Test {};
-template <class T> class EdgeAxisAngle : public ::testing::Test {};
-template <class T> class EdgeLie : public ::testing::Test {};
 using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeRotationMatrix, Scalars, );
-TYPED_TEST_SUITE(EdgeAxisAngle, Scalars, );
-TYPED_TEST_SUITE(EdgeLie, Scalars, );
 
 template <class T> mat3<T> diag(T a, T b, T c) {
     return mat3<T>::from_rows(a, 0, 0, 0, b, 0, 0, 0, c);
 }
 /// A quarter turn about z with exact entries, times s.
 template <class T> mat3<T> quarter_z(T s) { return mat3<T>::from_rows(0, -s, 0, s, 0, 0, 0, 0, s); }
-template <class T> bool is_identity_exactly(const mat3<T>& m) {
-    return same_bits(m, mat3<T>::identity());
-}
 
 // ---- elementary rotations -------------------------------------------------------------------------
 TYPED_TEST(EdgeRotationMatrix,
@@ -209,120 +201,6 @@ TYPED_TEST(EdgeRotationMatrix,
     EXPECT_DEATH((void)to_rotation_vector(mat3<T>::zero()), "rotation matrix");
     EXPECT_DEATH((void)to_rotation_vector(diag(T(1), T(-1), T(1))), "rotation matrix");
 #endif
-}
-
-// ---- axis_angle.hpp -------------------------------------------------------------------------------
-TYPED_TEST(EdgeAxisAngle, to_quat_at_angle_zero_is_exactly_the_identity_for_every_finite_axis) {
-    using T = TypeParam;
-    for (const vec3<T> axis : {vec3<T>{}, vec3<T>{0, -1, 0}, vec3<T>{max_v<T>(), 0, max_v<T>()}})
-        EXPECT_TRUE(same_bits(to_quat(axis_angle<T>{axis, T(0)}), quat<T>::identity()));
-    EXPECT_TRUE(is_identity_exactly(to_matrix(axis_angle<T>{vec3<T>{}, T(0)})));
-}
-TYPED_TEST(EdgeAxisAngle, to_quat_and_to_matrix_of_a_zero_axis_turning_or_of_nan_are_all_nan) {
-    using T = TypeParam;
-    EXPECT_TRUE(all_nan(to_quat(axis_angle<T>{vec3<T>{}, T(1)})));
-    EXPECT_TRUE(all_nan(to_matrix(axis_angle<T>{vec3<T>{}, T(1)})));
-    EXPECT_TRUE(all_nan(to_quat(axis_angle<T>{vec3<T>{nan_v<T>(), 0, 0}, T(0)})));
-    EXPECT_TRUE(all_nan(to_matrix(axis_angle<T>{vec3<T>{nan_v<T>(), 0, 0}, T(0)})));
-    EXPECT_TRUE(all_nan(to_quat(axis_angle<T>{vec3<T>{1, 0, 0}, inf_v<T>()})));
-}
-TYPED_TEST(EdgeAxisAngle, to_quat_is_canonical_for_angles_beyond_pi) {
-    using T = TypeParam;
-    const quat<T> q = to_quat(axis_angle<T>{vec3<T>{0, 0, 1}, T(3) * half_pi<T>});
-    EXPECT_GE(q.w, T(0));
-    EXPECT_LT(q.z, T(0)); // −(cos 3π/4, sin 3π/4 ẑ): a quarter turn about −z
-}
-TYPED_TEST(EdgeAxisAngle, to_axis_angle_of_the_identity_is_angle_zero_about_x_exactly) {
-    using T = TypeParam;
-    const axis_angle<T> id{};
-    for (const quat<T> q : {quat<T>::identity(), -quat<T>::identity(), Q<T>(T(7), 0, 0, 0),
-                            Q<T>(denorm_v<T>(), 0, 0, 0)})
-        EXPECT_TRUE(same_bits(to_axis_angle(q), id)) << q.w;
-    EXPECT_TRUE(same_bits(to_axis_angle(mat3<T>::identity()), id));
-}
-TYPED_TEST(EdgeAxisAngle, to_axis_angle_of_zero_nan_or_infinity_is_all_nan) {
-    using T = TypeParam;
-    for (const quat<T> q : {Q<T>(0, 0, 0, 0), Q<T>(-T(0), 0, -T(0), 0), Q<T>(nan_v<T>(), 0, 0, 0),
-                            Q<T>(1, 0, inf_v<T>(), 0), Q<T>(-inf_v<T>(), 0, 0, 0)})
-        EXPECT_TRUE(all_nan(to_axis_angle(q)));
-    mat3<T> m = mat3<T>::identity();
-    m(1, 0) = nan_v<T>();
-    EXPECT_TRUE(all_nan(to_axis_angle(m)));
-}
-TYPED_TEST(EdgeAxisAngle, to_axis_angle_of_half_turns_and_of_q_and_minus_q_is_canonical) {
-    using T = TypeParam;
-    for (const T w : {T(0), -T(0)}) {
-        const axis_angle<T> a = to_axis_angle(Q<T>(w, 0, -1, 0));
-        EXPECT_EQ(a.angle, pi<T>);
-        EXPECT_EQ(a.axis, (vec3<T>{0, 1, 0}));
-    }
-    const quat<T> q = normalize(Q<T>(1, -2, 3, -4));
-    EXPECT_TRUE(same_bits(to_axis_angle(q), to_axis_angle(-q)));
-}
-TYPED_TEST(EdgeAxisAngle,
-           to_axis_angle_of_denormal_and_huge_quaternions_is_that_of_their_direction) {
-    using T = TypeParam;
-    const T d = denorm_v<T>(), m = max_v<T>();
-    for (const quat<T> q : {Q<T>(d, d, 0, 0), Q<T>(m, m, 0, 0), Q<T>(m, m, m, m)}) {
-        const axis_angle<T> a = to_axis_angle(q);
-        const axis_angle<T> r = to_axis_angle(normalize(q));
-        EXPECT_LE(max_diff(a, r), eps<T>(2)) << q.w;
-    }
-}
-TYPED_TEST(EdgeAxisAngle, to_axis_angle_of_a_singular_matrix_fails_the_precondition_check) {
-    using T = TypeParam;
-#if defined(NDEBUG)
-    EXPECT_TRUE(same_bits(to_axis_angle(mat3<T>::zero()), axis_angle<T>{})); // the identity
-#else
-    GTEST_FLAG_SET(death_test_style, "threadsafe");
-    EXPECT_DEATH((void)to_axis_angle(mat3<T>::zero()), "rotation matrix");
-#endif
-}
-
-// ---- lie.hpp --------------------------------------------------------------------------------------
-TYPED_TEST(EdgeLie, hat_and_vee_are_exact_inverses_and_pass_nan_and_infinity_through) {
-    using T = TypeParam;
-    const T m = max_v<T>(), d = denorm_v<T>();
-    for (const vec3<T> v : {vec3<T>{m, -m, d}, vec3<T>{-T(0), 0, 1}, vec3<T>{inf_v<T>(), 0, 0}})
-        EXPECT_TRUE(same_bits(vee(hat(v)), v));
-    EXPECT_TRUE(std::isnan(vee(hat(vec3<T>{nan_v<T>(), 0, 0})).x));
-    EXPECT_TRUE(std::isnan(hat(vec3<T>{0, nan_v<T>(), 0})(0, 2)));
-}
-TYPED_TEST(EdgeLie, vee_of_a_matrix_with_huge_entries_does_not_overflow) {
-    using T = TypeParam;
-    mat3<T> a = mat3<T>::zero();
-    a(2, 1) = max_v<T>();
-    a(1, 2) = -max_v<T>(); // (a − aᵀ)/2 = max: a − b alone would overflow
-    EXPECT_EQ(vee(a).x, max_v<T>());
-    a(1, 2) = max_v<T>(); // symmetric part only
-    EXPECT_TRUE(same_scalar(vee(a).x, T(0)));
-}
-TYPED_TEST(EdgeLie, jacobians_at_zero_are_exactly_the_identity) {
-    using T = TypeParam;
-    const vec3<T> z{};
-    EXPECT_TRUE(is_identity_exactly(left_jacobian(z)));
-    EXPECT_TRUE(is_identity_exactly(right_jacobian(z)));
-    EXPECT_EQ(left_jacobian_inverse(z), mat3<T>::identity());
-    EXPECT_EQ(right_jacobian_inverse(z), mat3<T>::identity());
-}
-TYPED_TEST(EdgeLie, jacobians_of_nan_or_infinity_are_all_nan) {
-    using T = TypeParam;
-    for (const vec3<T> v : {vec3<T>{nan_v<T>(), 0, 0}, vec3<T>{0, 0, -inf_v<T>()}}) {
-        EXPECT_TRUE(all_nan(left_jacobian(v)));
-        EXPECT_TRUE(all_nan(right_jacobian(v)));
-        EXPECT_TRUE(all_nan(left_jacobian_inverse(v)));
-        EXPECT_TRUE(all_nan(right_jacobian_inverse(v)));
-    }
-}
-TYPED_TEST(EdgeLie, jacobians_of_huge_and_denormal_rotation_vectors_are_finite) {
-    using T = TypeParam;
-    const vec3<T> huge{T(1e30), T(-2e30), 0}, tiny{denorm_v<T>(), 0, 0};
-    EXPECT_TRUE(all_finite(left_jacobian(huge)));
-    EXPECT_TRUE(all_finite(right_jacobian(huge)));
-    EXPECT_TRUE(all_finite(left_jacobian_inverse(huge))); // entries grow like θ/2
-    EXPECT_EQ(left_jacobian(tiny), mat3<T>::identity());
-    EXPECT_EQ(left_jacobian_inverse(tiny), mat3<T>::identity());
-    EXPECT_TRUE(all_finite(left_jacobian_inverse(vec3<T>{two_pi<T>, 0, 0}))); // nearest T to 2π
 }
 
 } // namespace

@@ -1,6 +1,6 @@
-// The NaN/Inf sweep: every public function of gyro.hpp run on combinations of hostile values — NaN,
-// ±∞, ±0, the smallest denormal and normal, tiny, huge and the largest finite numbers, 1e8 rad —
-// checking the rules of docs/edge_cases.md § "Rules":
+// Edge cases of the umbrella header gyro.hpp: the NaN/Inf sweep, every public function of gyro.hpp
+// run on combinations of hostile values — NaN, ±∞, ±0, the smallest denormal and normal, tiny, huge
+// and the largest finite numbers, 1e8 rad — checking the rules of docs/edge_cases.md § "Rules":
 //   1. NaN in ⇒ NaN out: a NaN in any input the function reads gives NaN in at least one output
 //      component (or std::nullopt / false): never a plausible value, never the identity.
 //   2. ±∞ in ⇒ no finite output, for the functions documented "NaN or ±∞ give NaN".
