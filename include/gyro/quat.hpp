@@ -284,20 +284,84 @@ template <class T>
     }
     return detail::angle_atan2(q);
 }
-/// The angle of the rotation that takes a to b, in [0, π]: 4·atan2(‖a − s b‖, ‖a + s b‖) with
-/// s = sign(a·b) — exact for b = ±a and accurate at 0 and π. Unit a and b.
-/// Within 3 ulp (the `angle_ulp` target of docs/targets.md, tested over random pairs). Float is
-/// evaluated in double (detail::wider_t): in float the roundings of a ± b and of the two norms
-/// alone can exceed the target; in double they stay within it.
-template <class T>
-[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH T angle(quat<T> a, quat<T> b) noexcept {
-    GYRO_ASSERT(detail::loosely_unit(a) && detail::loosely_unit(b),
-                "angle(a, b) needs unit quaternions");
-    using W = detail::wider_t<T>;
+namespace detail {
+/// The type the chord ‖a − s·b‖ of angle(a, b) is summed in: double for float; for double, the
+/// x87 long double (64 digits) where the compiler targets it, so that the chord carries 11 spare
+/// digits; void (no fast path: the exact formula) for double elsewhere — AArch64's long double is
+/// software, MSVC's and CUDA device code's are double — and for long double.
+template <class T> struct angle_chord {
+    using type = void;
+};
+template <> struct angle_chord<float> {
+    using type = double;
+};
+#if (defined(__x86_64__) || defined(__i386__)) && !defined(__CUDA_ARCH__)
+template <> struct angle_chord<double> {
+    using type = std::conditional_t<std::numeric_limits<long double>::digits == 64, long double, void>;
+};
+#endif
+
+/// angle(a, b) by 4·atan2(‖a − s b‖, ‖a + s b‖), s = sign(a·b), in wider_t<T>: exact for b = ±a,
+/// scale-invariant, every scalar type.
+template <class T> GYRO_HD GYRO_CONSTEXPR_MATH T angle_chords(quat<T> a, quat<T> b) noexcept {
+    using W = wider_t<T>;
     const quat<W> wa = quat<W>::from_wxyz(W(a.w), W(a.x), W(a.y), W(a.z));
     const quat<W> wb = quat<W>::from_wxyz(W(b.w), W(b.x), W(b.y), W(b.z));
     const quat<W> sb = dot(wa, wb) < W(0) ? -wb : wb;
     return static_cast<T>(W(4) * detail::atan2(norm(wa - sb), norm(wa + sb)));
+}
+template <class T>
+GYRO_HD GYRO_COLD GYRO_CONSTEXPR_MATH T angle_chords_cold(quat<T> a, quat<T> b) noexcept {
+    return angle_chords(a, b);
+}
+} // namespace detail
+
+/// The angle of the rotation that takes a to b, in [0, π], within 3 ulp (the `angle_ulp` target of
+/// docs/targets.md, tested over random, nearly equal and nearly opposite pairs): exact 0 for b = ±a,
+/// accurate at 0 and π. Unit a and b.
+/// Algorithm: with c = |a·b| = cos(θ/2), for c ≤ ½ (θ ≥ 120°) 2·acos(c), well conditioned there;
+/// otherwise 4·asin(‖a − s b‖/2) with s = sign(a·b), the half chord, whose differences are exact
+/// where a and s·b are close, so small angles keep every digit; the argument stays below ½ (θ/4 <
+/// 30°). Both arguments carry the first-order correction for ‖a‖, ‖b‖ ≠ 1, so one libm call
+/// waits for nothing else. The sums run in double for float and, for double, in x87 long double
+/// where there is one (detail::angle_chord): in double alone the half chord's roundings reach 3.4
+/// ulp. Inputs with |‖a‖² − 1| or |‖b‖² − 1| above 64ε, and the other scalars and targets, take
+/// 4·atan2(‖a − s b‖, ‖a + s b‖) (detail::angle_chords), exact in scale.
+template <class T>
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH T angle(quat<T> a, quat<T> b) noexcept {
+    GYRO_ASSERT(detail::loosely_unit(a) && detail::loosely_unit(b),
+                "angle(a, b) needs unit quaternions");
+    if constexpr (std::is_floating_point_v<T> &&
+                  !std::is_void_v<typename detail::angle_chord<T>::type>) {
+        if (!detail::in_constant_evaluation()) {
+            using W = detail::wider_t<T>;
+            using L = typename detail::angle_chord<T>::type;
+            const W aw = W(a.w), ax = W(a.x), ay = W(a.y), az = W(a.z);
+            const W bw = W(b.w), bx = W(b.x), by = W(b.y), bz = W(b.z);
+            const W d = (aw * bw + ax * bx) + (ay * by + az * bz);
+            const W da = ((aw * aw + ax * ax) + (ay * ay + az * az)) - W(1);
+            const W db = ((bw * bw + bx * bx) + (by * by + bz * bz)) - W(1);
+            constexpr W near = W(64) * W(detail::epsilon_v<T>);
+            if (GYRO_LIKELY(detail::abs(da) <= near && detail::abs(db) <= near)) {
+                const W c = detail::abs(d);
+                const L s = d < W(0) ? L(-1) : L(1);
+                const L ew = L(aw) - s * L(bw), ex = L(ax) - s * L(bx);
+                const L ey = L(ay) - s * L(by), ez = L(az) - s * L(bz);
+                const L ee = (ew * ew + ex * ex) + (ey * ey + ez * ez);
+                // ‖e‖/(2·√((‖a‖² + ‖b‖²)/2)) = ‖e‖/2·(1 − (da + db)/4) to first order.
+                const W h = static_cast<W>(std::sqrt(ee) * (L(0.5) - L(da + db) * L(0.125)));
+                // c/(‖a‖‖b‖) = c·(1 − (da + db)/2) to first order in da, db.
+                const W cn = c - c * ((da + db) * W(0.5));
+                // θ = π − 2·asin(c) for c ≤ ½, else 4·asin(h): one asin, the choice a select.
+                const bool wide = c <= W(0.5);
+                const T x = static_cast<T>(wide ? cn : h);
+                const W r = static_cast<W>(std::asin(x));
+                return static_cast<T>(wide ? pi<W> - W(2) * r : W(4) * r);
+            }
+            return detail::angle_chords_cold(a, b);
+        }
+    }
+    return detail::angle_chords(a, b);
 }
 /// True when a and b are the same rotation within `tolerance` radians of rotation angle,
 /// treating q and −q as equal. Unit a and b.
