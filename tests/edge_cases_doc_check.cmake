@@ -3,7 +3,7 @@
 # tests/*_edge_test.cpp, and every such test must be named in the doc.
 cmake_minimum_required(VERSION 3.23)
 file(READ "${DOC}" doc)
-string(REGEX MATCHALL "`Edge[A-Za-z]+\\.[a-z0-9_]+`" doc_refs "${doc}")
+string(REGEX MATCHALL "`Edge[A-Za-z0-9]+\\.[a-z0-9_]+`" doc_refs "${doc}")
 set(documented)
 foreach(ref IN LISTS doc_refs)
     string(REPLACE "`" "" ref "${ref}")
@@ -16,9 +16,9 @@ set(defined)
 foreach(source IN LISTS sources)
     file(READ "${source}" text)
     # TEST(Suite, name) and TYPED_TEST(Suite, name), also broken over two lines by clang-format.
-    string(REGEX MATCHALL "TEST\\((Edge[A-Za-z]+),[ \t\r\n]+([a-z0-9_]+)\\)" hits "${text}")
+    string(REGEX MATCHALL "TEST\\((Edge[A-Za-z0-9]+),[ \t\r\n]+([a-z0-9_]+)\\)" hits "${text}")
     foreach(hit IN LISTS hits)
-        string(REGEX REPLACE "^TEST\\((Edge[A-Za-z]+),[ \t\r\n]+([a-z0-9_]+)\\)$" "\\1.\\2" name
+        string(REGEX REPLACE "^TEST\\((Edge[A-Za-z0-9]+),[ \t\r\n]+([a-z0-9_]+)\\)$" "\\1.\\2" name
                              "${hit}")
         list(APPEND defined "${name}")
     endforeach()
