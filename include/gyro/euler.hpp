@@ -215,13 +215,11 @@ template <class T> struct euler_result {
     T p0, p1, p2; // in the layout's left-to-right order
 };
 
-// The unit quaternion of R_i(p0)·R_j(p1)·R_m(p2) (either sign).
+// The unit quaternion of R_i(p0)·R_j(p1)·R_m(p2) (either sign), from the cosines and sines of the
+// half angles.
 template <class T>
-GYRO_HD GYRO_CONSTEXPR_MATH quat<T> euler_to_quat(euler_layout L, T p0, T p1, T p2) noexcept {
-    const T h0 = p0 / T(2), h1 = p1 / T(2), h2 = p2 / T(2);
-    const T c0 = detail::cos(h0), s0 = detail::sin(h0);
-    const T c1 = detail::cos(h1), s1 = detail::sin(h1);
-    const T c2 = detail::cos(h2), s2 = detail::sin(h2);
+GYRO_HD constexpr quat<T> euler_to_quat_sc(euler_layout L, T c0, T s0, T c1, T s1, T c2,
+                                           T s2) noexcept {
     T w{0}, vi{0}, vj{0}, vk{0};
     if (L.proper) {
         // (c0, s0 e_i)(c1, s1 e_j)(c2, s2 e_i): the outer pair only enters through its half-angle
@@ -243,6 +241,14 @@ GYRO_HD GYRO_CONSTEXPR_MATH quat<T> euler_to_quat(euler_layout L, T p0, T p1, T 
     v[L.j] = vj;
     v[L.k] = vk;
     return quat<T>::from_wxyz(w, v[0], v[1], v[2]);
+}
+// The unit quaternion of R_i(p0)·R_j(p1)·R_m(p2) (either sign): the half angles' cosines and sines
+// in S, the products in W.
+template <class W, class S>
+GYRO_HD GYRO_CONSTEXPR_MATH quat<W> euler_to_quat(euler_layout L, S p0, S p1, S p2) noexcept {
+    const S h0 = p0 / S(2), h1 = p1 / S(2), h2 = p2 / S(2);
+    return euler_to_quat_sc(L, W(detail::cos(h0)), W(detail::sin(h0)), W(detail::cos(h1)),
+                            W(detail::sin(h1)), W(detail::cos(h2)), W(detail::sin(h2)));
 }
 
 // The relabelled frame of a layout: u0 = e_i, u1 = e_j, u2 = parity·e_k is right-handed, so in it
@@ -431,12 +437,17 @@ GYRO_HD constexpr euler_result<T> to_layout(euler_layout L, euler_angles<T> e) n
 
 // The public conversions, for a layout known at compile time or at run time: widen to the working
 // precision, convert, round once to T.
+// Euler → quaternion for float: the cosines and sines in float (each within half an ulp of the
+// float half angle, which is exact), every product and sum in double, one rounding at the end —
+// as accurate as the whole evaluation in double (the to_quat target) at float's cost of the trig
+// calls. Other scalars evaluate everything in their working precision.
 template <class T>
 GYRO_HD GYRO_CONSTEXPR_MATH quat<T> to_quat_in(euler_layout L, euler_angles<T> e) noexcept {
     using W = wider_t<T>;
     const euler_result<T> p = to_layout(L, e);
+    using S = std::conditional_t<std::is_same_v<T, float>, T, W>;
     const quat<W> r =
-        euler_to_quat(L, static_cast<W>(p.p0), static_cast<W>(p.p1), static_cast<W>(p.p2));
+        euler_to_quat<W>(L, static_cast<S>(p.p0), static_cast<S>(p.p1), static_cast<S>(p.p2));
     // canonical() after rounding (a tiny w could round to 0); + 0 turns −0 into +0.
     const quat<T> q = canonical(quat<T>::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x),
                                                    static_cast<T>(r.y), static_cast<T>(r.z)));
