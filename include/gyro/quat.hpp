@@ -289,15 +289,12 @@ namespace detail {
 /// x87 long double (64 digits) where the compiler targets it, so that the chord carries 11 spare
 /// digits; void (no fast path: the exact formula) for double elsewhere — AArch64's long double is
 /// software, MSVC's and CUDA device code's are double — and for long double.
-template <class T> struct angle_chord {
-    using type = void;
-};
-template <> struct angle_chord<float> {
-    using type = double;
-};
+template <class T> struct angle_chord { using type = void; };
+template <> struct angle_chord<float> { using type = double; };
 #if (defined(__x86_64__) || defined(__i386__)) && !defined(__CUDA_ARCH__)
 template <> struct angle_chord<double> {
-    using type = std::conditional_t<std::numeric_limits<long double>::digits == 64, long double, void>;
+    using type =
+        std::conditional_t<std::numeric_limits<long double>::digits == 64, long double, void>;
 };
 #endif
 
@@ -568,11 +565,18 @@ template <class T>
     const bool in_range = s >= W(1) && s <= detail::max_v<W>;
     if (!in_range) q = normalize(q);
     const W n = in_range ? detail::sqrt(s) : W(1);
-    const W sn = q.w < W(0) ? -n : n; // divisions, not a reciprocal: one rounding fewer
+    const W sn = q.w < W(0) ? -n : n;
     // canonical() after rounding: it settles w = 0 (a half turn, or a tiny w rounded to 0).
-    return detail::canonical(quat<T>::from_wxyz(static_cast<T>(q.w / sn), static_cast<T>(q.x / sn),
-                                                static_cast<T>(q.y / sn),
-                                                static_cast<T>(q.z / sn)));
+    if constexpr (!std::is_same_v<W, T>) {
+        // Float: one reciprocal in double and four products; its extra rounding is 2⁻²⁹ of a float ulp.
+        const W r = W(1) / sn;
+        return detail::canonical(
+            quat<T>::from_wxyz(static_cast<T>(q.w * r), static_cast<T>(q.x * r),
+                               static_cast<T>(q.y * r), static_cast<T>(q.z * r)));
+    } else {
+        // Four divisions, not a reciprocal: one rounding fewer in the working precision.
+        return detail::canonical(quat<T>::from_wxyz(q.w / sn, q.x / sn, q.y / sn, q.z / sn));
+    }
 }
 
 } // namespace gyro
