@@ -419,25 +419,44 @@ template <class T>
     return quat<T>::from_scalar_vector(c, (nt * detail::sin(a) / s) * u);
 }
 
+namespace detail {
+/// from_axis_angle() for an axis whose squared norm is outside the safe range (zero, tiny, huge,
+/// infinite, NaN): out of line.
 template <class T>
-GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<T> quat<T>::from_axis_angle(vec3<T> axis,
-                                                                              T angle) noexcept {
+GYRO_HD GYRO_COLD GYRO_CONSTEXPR_MATH quat<T> from_axis_angle_rare(vec3<T> axis, T angle) noexcept {
     // Rescaled exactly (a power of two) when ‖axis‖ would be subnormal or overflow: sin(h)/‖axis‖
     // is then finite, so tiny and huge finite axes give their rotation, not ∞ or NaN.
     axis = detail::lift_if_tiny(axis, dot(axis, axis));
     const T h = angle / T(2);
     const T len = length(axis);
     const T nan = detail::quiet_nan<T>();
-    if (!(len <= detail::max_v<T>)) return from_wxyz(nan, nan, nan, nan); // NaN or infinite axis
+    if (!(len <= detail::max_v<T>)) return quat<T>::from_wxyz(nan, nan, nan, nan); // NaN or ∞
     if (detail::is_zero(angle)) {
         if (detail::is_zero(len))
-            return identity(); // angle 0: the identity, about the zero axis too
+            return quat<T>::identity(); // angle 0: the identity, about the zero axis too
         // The general formula, which is exactly the identity here (+0 added turns −0 into +0), so
         // that a user scalar (a dual number) keeps the derivative ½·axis/‖axis‖ at angle 0.
-        return from_scalar_vector(detail::cos(h), (detail::sin(h) / len) * axis + vec3<T>{});
+        return quat<T>::from_scalar_vector(detail::cos(h),
+                                           (detail::sin(h) / len) * axis + vec3<T>{});
     }
-    if (detail::is_zero(len)) return from_wxyz(nan, nan, nan, nan); // a turn about no axis
-    return from_scalar_vector(detail::cos(h), (detail::sin(h) / len) * axis);
+    if (detail::is_zero(len)) return quat<T>::from_wxyz(nan, nan, nan, nan); // no axis
+    return quat<T>::from_scalar_vector(detail::cos(h), (detail::sin(h) / len) * axis);
+}
+} // namespace detail
+
+template <class T>
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<T> quat<T>::from_axis_angle(vec3<T> axis,
+                                                                              T angle) noexcept {
+    // An axis of ordinary length (its squared norm in the safe range: not zero, tiny, huge or
+    // NaN) needs no check: one square root, one division. The rest goes out of line.
+    const T s = dot(axis, axis);
+    if (GYRO_LIKELY(detail::is_safe_square_sum(s))) {
+        const T h = angle / T(2);
+        const vec3<T> v = (detail::sin(h) / detail::sqrt(s)) * axis;
+        // At angle ±0 the identity exactly: + 0 turns the −0 of a negative axis component into +0.
+        return from_scalar_vector(detail::cos(h), detail::is_zero(angle) ? v + vec3<T>{} : v);
+    }
+    return detail::from_axis_angle_rare(axis, angle);
 }
 
 template <class T>
