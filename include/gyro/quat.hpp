@@ -275,9 +275,15 @@ template <class T>
                             uu >= detail::safe_square_sum_min<T>())) {
                 // asin(m/‖q‖) = asin(m) − m·d/(2|w|) and acos(|w|/‖q‖) = acos(|w|) + |w|·d/(2m) to
                 // first order in d: the libm call does not wait for the norm.
+                // Below 90° 2·asin(m), above π − 2·asin(|w|) = 2·acos(|w|): one asin of the
+                // selected argument (≤ √½ either way), no branch for random angles to mispredict.
                 const T m = detail::sqrt(uu), aw = detail::abs(q.w);
-                if (uu <= ww) return T(2) * std::asin(m) - (m * d) / aw;
-                return T(2) * std::acos(aw) + (aw * d) / m;
+                const bool small = uu <= ww;
+                // π − 2r in double for float, where π's rounding would otherwise add half an ulp.
+                using W = detail::wider_t<T>;
+                const W r = static_cast<W>(std::asin(small ? m : aw));
+                const T corr = (small ? -(m * d) : aw * d) / (small ? aw : m);
+                return static_cast<T>(small ? W(2) * r : pi<W> - W(2) * r) + corr;
             }
             return detail::angle_atan2_cold(q);
         }
