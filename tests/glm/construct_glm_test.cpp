@@ -68,7 +68,7 @@ TYPED_TEST(ConstructGlm, rotation_between_matches_glm_rotation_away_from_antipar
         if (th < T(0.05) || th > T(2.5)) continue;
         const quat<T> q = gyro::rotation_between(a[i], b[i]);
         const quat<T> g = from_glm(glm::rotation(to_glm(a[i]), to_glm(b[i])));
-        EXPECT_LE(gyro::angle(q, g), tol<T>(64)) << describe(a[i]) << describe(b[i]);
+        EXPECT_LE(gyro::angle(q, g), tol<T>(16)) << describe(a[i]) << describe(b[i]);
         EXPECT_GE(gyro::dot(q, g), T(0)); // both w ≥ 0 here
     }
 }
@@ -115,12 +115,12 @@ TYPED_TEST(ConstructGlm, look_rotation_matches_glm_quat_look_at_and_view_rotatio
         if (s < T(0.1)) continue; // GLM clamps nearly parallel up
         const quat<T> q = gyro::look_rotation(fs[i], us[i]);
         const quat<T> g = from_glm(glm::quatLookAt(to_glm(fs[i]), to_glm(us[i])));
-        EXPECT_LE(gyro::angle(q, g), tol<T>(64)) << describe(fs[i]) << describe(us[i]);
+        EXPECT_LE(gyro::angle(q, g), tol<T>(16)) << describe(fs[i]) << describe(us[i]);
         // the view rotation: the upper-left 3×3 of glm::lookAtRH(eye, eye + forward, up)
         const glm_vec3<T> eye(T(1), T(2), T(3));
         const auto view = glm::lookAtRH(eye, eye + to_glm(fs[i]), to_glm(us[i]));
         const quat<T> gv = from_glm(glm::quat_cast(glm_mat3<T>(view)));
-        EXPECT_LE(gyro::angle(gyro::view_rotation(fs[i], us[i]), gv), tol<T>(64));
+        EXPECT_LE(gyro::angle(gyro::view_rotation(fs[i], us[i]), gv), tol<T>(16));
     }
     // degenerate up: GLM answers something finite, gyro says NaN
     const vec3<T> f{0, 0, -1};
@@ -140,7 +140,7 @@ TYPED_TEST(ConstructGlm, angle_between_rotations_and_vectors_against_glm_and_the
         T g = glm::angle(glm::conjugate(to_glm(qs[i])) * to_glm(qs[i + 1]));
         if (g > gyro::pi<T>) g = gyro::two_pi<T> - g;
         if (ours > T(0.1) && ours < T(3)) {
-            GYRO_EXPECT_NEAR(ours, g, tol<T>(64));
+            GYRO_EXPECT_NEAR(ours, g, tol<T>(16));
         }
     }
     // close together: GLM's product loses the small angle's digits, gyro's 4·atan2 form keeps them

@@ -169,7 +169,7 @@ TYPED_TEST(EulerGlm, quat_from_euler_vector_is_extrinsic_xyz_and_euler_angles_in
         const euler_angles<T> back = gyro::to_euler<ec::extrinsic_xyz>(q);
         const glm_vec3<T> ga = glm::eulerAngles(to_glm(q));
         // asin loses half the digits as yaw → ±π/2: GLM's yaw error grows like ε/cos(yaw).
-        const T yaw_tol = tol<T>(64) / std::cos(e.second);
+        const T yaw_tol = tol<T>(16) / std::cos(e.second);
         EXPECT_LE(turn_difference(back.first, ga.x), yaw_tol) << describe(e);
         EXPECT_LE(std::fabs(back.second - ga.y), yaw_tol) << describe(e);
         EXPECT_LE(turn_difference(back.third, ga.z), yaw_tol) << describe(e);
@@ -190,9 +190,9 @@ TYPED_TEST(EulerGlm, extract_euler_angle_agrees_with_to_euler_away_from_gimbal_l
             T t1, t2, t3;
             s.extract(to_glm4(m), t1, t2, t3);
             const euler_angles<T> g = gyro::to_euler(m, s.convention);
-            EXPECT_LE(turn_difference(g.first, t1), tol<T>(64)) << s.name << describe(e);
-            EXPECT_LE(std::fabs(g.second - t2), tol<T>(64)) << s.name << describe(e);
-            EXPECT_LE(turn_difference(g.third, t3), tol<T>(64)) << s.name << describe(e);
+            EXPECT_LE(turn_difference(g.first, t1), tol<T>(16)) << s.name << describe(e);
+            EXPECT_LE(std::fabs(g.second - t2), tol<T>(16)) << s.name << describe(e);
+            EXPECT_LE(turn_difference(g.third, t3), tol<T>(16)) << s.name << describe(e);
         }
     }
 }

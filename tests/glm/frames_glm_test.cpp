@@ -40,14 +40,14 @@ TYPED_TEST(FramesGlm,
         const quat<T> q = gyro::look_rotation_lh(fs[i], us[i]);
         EXPECT_GE(q.w, T(0));
         EXPECT_LE(gyro::angle(q, from_glm(glm::quatLookAtLH(to_glm(fs[i]), to_glm(us[i])))),
-                  tol<T>(64));
+                  tol<T>(16));
         // local +z is forward (Unity's transform.forward)
         const vec3<T> f = rotate(q, vec3<T>{0, 0, 1});
         EXPECT_LE(gyro::length(f - fs[i]), tol<T>(8));
         const glm_vec3<T> eye(T(1), T(2), T(3));
         const auto view = glm::lookAtLH(eye, eye + to_glm(fs[i]), to_glm(us[i]));
         const quat<T> gv = from_glm(glm::quat_cast(glm_mat3<T>(view)));
-        EXPECT_LE(gyro::angle(gyro::view_rotation_lh(fs[i], us[i]), gv), tol<T>(64));
+        EXPECT_LE(gyro::angle(gyro::view_rotation_lh(fs[i], us[i]), gv), tol<T>(16));
     }
     EXPECT_TRUE(std::isnan(gyro::look_rotation_lh(vec3<T>{0, 0, 1}, vec3<T>{0, 0, 2}).w));
 }

@@ -86,7 +86,7 @@ TYPED_TEST(InterpolateGlm, slerp_matches_glm_slerp_and_both_are_measured_against
     theirs_n.print();
     expect_within(ours, targets<T>::slerp_angle);
     expect_within(ours_n, targets<T>::slerp_norm);
-    EXPECT_LE(ours.max(), theirs.max() + 0.5);
+    EXPECT_LE(ours.max(), theirs.max());
 }
 
 TYPED_TEST(InterpolateGlm, mix_is_slerp_without_the_flip) {
@@ -104,7 +104,7 @@ TYPED_TEST(InterpolateGlm, mix_is_slerp_without_the_flip) {
                 // mix goes the long way: the 4-D angle from a grows as t·acos(a·b) > t·π/2
                 const T along =
                     std::acos(gyro_test::nan_max(T(-1), std::min(T(1), gyro::dot(a, g))));
-                GYRO_EXPECT_NEAR(along, t * std::acos(gyro::dot(a, b)), tol<T>(256));
+                GYRO_EXPECT_NEAR(along, t * std::acos(gyro::dot(a, b)), tol<T>(8));
             }
         }
     }

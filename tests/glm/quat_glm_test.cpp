@@ -235,7 +235,7 @@ TYPED_TEST(QuatGlm, angle_is_at_least_as_accurate_as_glm_whose_acos_quantizes_sm
         const quat<T> c = gyro::detail::canonical(q); // GLM's angle is the rotation angle for w ≥ 0
         const auto ref = angle(promote(c));
         const T mine = gyro::angle(c), theirs = glm::angle(to_glm(c));
-        EXPECT_LE(std::fabs(mine - theirs), tol<T>(4096) * gyro_test::nan_max(T(1), mine))
+        EXPECT_LE(std::fabs(mine - theirs), tol<T>(3) * gyro_test::nan_max(T(1), mine))
             << describe(q);
         st.add(ulp_error(mine, ref), [&] { return describe(q); });
         st_glm.add(ulp_error(theirs, ref), [&] { return describe(q); });
