@@ -429,6 +429,7 @@ TYPED_TEST(batch_typed, rotate_pairwise_matches_rotate_per_element_and_in_place_
 TYPED_TEST(batch_typed, multiply_pairwise_matches_the_product_and_in_place_bit_for_bit) {
     using T = TypeParam;
     auto st = make_stats<T>("batch multiply(a, b, out, n) vs a * b, /(‖a‖‖b‖)", "eps");
+    auto acc = make_stats<T>("batch multiply(a, b, out, n) vs the exact product, /(‖a‖‖b‖)");
     for (const std::size_t n : lengths()) {
         const auto a = random_unit_quats<T>(n, 71 + n), b = random_unit_quats<T>(n, 72 + n);
         std::vector<quat<T>> out(n), in_a = a, in_b = b;
@@ -442,9 +443,14 @@ TYPED_TEST(batch_typed, multiply_pairwise_matches_the_product_and_in_place_bit_f
             EXPECT_TRUE(identical(in_a[i], out[i])) << "n=" << n << " i=" << i;
             EXPECT_TRUE(identical(in_b[i], out[i])) << "n=" << n << " i=" << i;
             st.add(in_eps(out[i] - a[i] * b[i]));
+            if constexpr (have_reference<T>) {
+                const auto ra = promote(a[i]), rb = promote(b[i]);
+                acc.add(gyro_test::in_eps<T>(norm(promote(out[i]) - ra * rb), norm(ra) * norm(rb)));
+            }
         }
     }
     expect_within(st, agreement<T>); // SIMD and scalar sums round differently
+    if constexpr (have_reference<T>) expect_within(acc, 2); // the scalar product's bound
 }
 
 #if defined(__cpp_lib_span)

@@ -6,6 +6,7 @@
 // differs (docs/targets.md) both are measured against the higher-precision reference, the two summaries
 // are printed side by side, and the test asserts that gyro is at least as accurate as GLM and meets
 // the docs/targets.md target. Each such test names GLM's defect in a comment.
+#include <gyro/batch.hpp>
 #include <gyro/quat.hpp>
 
 #include "support/contraction.hpp"
@@ -109,6 +110,21 @@ TYPED_TEST(QuatGlm, product_matches_glm_to_2eps) {
     }
     std::printf("[gyro-glm] product %s: %zu of %zu bit-identical\n", type_name<T>(), identical,
                 as.size());
+}
+
+TYPED_TEST(QuatGlm, batch_multiply_matches_glm_products_to_2eps) {
+    using T = TypeParam;
+    for (const std::size_t n :
+         {std::size_t(1), std::size_t(7), std::size_t(64), std::size_t(1001)}) {
+        const auto as = random_unit_quats<T>(n, 103 + n), bs = random_unit_quats<T>(n, 104 + n);
+        std::vector<quat<T>> out(n);
+        gyro::multiply(as.data(), bs.data(), out.data(), n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const quat<T> theirs = from_glm(to_glm(as[i]) * to_glm(bs[i]));
+            EXPECT_LE(max_abs_diff(out[i], theirs), tol<T>(2))
+                << "n=" << n << " i=" << i << " " << describe(as[i]) << " " << describe(bs[i]);
+        }
+    }
 }
 
 TYPED_TEST(QuatGlm, conjugate_dot_length_and_inverse_match_glm) {
