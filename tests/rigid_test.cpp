@@ -9,6 +9,7 @@
 #include <gyro/interop/glm.hpp>
 #include <gyro/rigid.hpp>
 
+#include "support/contraction.hpp"
 #include "support/property.hpp"
 #include "support/reference.hpp"
 #include "support/rigid_reference.hpp"
@@ -78,7 +79,11 @@ TYPED_TEST(Rigid, composition_applies_the_right_operand_first_and_is_associative
         EXPECT_TRUE(gyro::same_rotation(l.rotation, r.rotation, tol<T>(16)));
         rigid<T> m = a;
         m *= b;
-        EXPECT_EQ(m, a * b);
+        // The same operations; where the compiler fuses multiply-adds it may fuse the two
+        // spellings differently, so there they agree to an ulp of the translation's scale.
+        const rigid<T> ab = a * b;
+        EXPECT_TRUE(equal_up_to_contraction(m.rotation, ab.rotation, tol<T>(1)));
+        EXPECT_TRUE(equal_up_to_contraction(m.translation, ab.translation, tol<T>(2) * scale));
     }
     EXPECT_LE(worst_apply, tol<T>(8));
     EXPECT_LE(worst_assoc, tol<T>(8));
