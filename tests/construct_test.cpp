@@ -377,9 +377,15 @@ TYPED_TEST(Construct, swing_twist_laws_hold_to_a_few_eps) {
         EXPECT_LE(std::fabs(gyro::norm(twist) - T(1)), tol<T>(2));
         // swing about an axis perpendicular to a
         EXPECT_LE(std::fabs(gyro::dot(swing.vec(), a)), tol<T>(4)) << describe(q) << describe(a);
-        // the twist angle helper agrees with the twist
+        // the twist angle helper agrees with the twist, to 8ε times the twist's condition number:
+        // both are read off the projection (w, a·u) of q, whose rounding errors (ε absolute) are
+        // amplified by 1/‖(w, a·u)‖ — near a swing of π (a small projection) each may fuse its
+        // multiply-adds differently where the compiler contracts (measured 17ε at ‖p‖ = 0.014)
         const T ta = gyro::twist_angle(q, a);
-        EXPECT_LE(gyro::angle(quat<T>::from_axis_angle(a, ta), twist), tol<T>(8)) << describe(q);
+        const T projection = std::hypot(q.w, gyro::dot(q.vec(), a));
+        EXPECT_LE(gyro::angle(quat<T>::from_axis_angle(a, ta), twist),
+                  tol<T>(8) * std::max(T(1), T(1) / projection))
+            << describe(q);
         EXPECT_EQ(ta, gyro::twist_angle(-q, a));
     }
 }
