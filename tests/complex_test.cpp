@@ -4,6 +4,7 @@
 // inputs) the accuracy checks of support/complex_checks.hpp, which complex_property_test runs on 10⁵.
 #include <gyro/complex.hpp>
 
+#include "support/compare.hpp"
 #include "support/complex_checks.hpp"
 #include "support/contraction.hpp"
 #include "support/reference.hpp"
@@ -28,11 +29,6 @@ using gyro::vec2;
 template <class T> class Complex : public ::testing::Test {};
 using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Complex, scalar_types, );
-
-template <class T> T max_abs_diff(complex<T> a, complex<T> b) {
-    return gyro_test::nan_max(std::fabs(a.re - b.re), std::fabs(a.im - b.im));
-}
-template <class T> bool all_nan(complex<T> c) { return std::isnan(c.re) && std::isnan(c.im); }
 
 TYPED_TEST(Complex, construction_keeps_re_then_im_and_the_default_is_zero) {
     using T = TypeParam;

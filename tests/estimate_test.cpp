@@ -35,9 +35,6 @@ template <class T> bool same_quat(quat<T> a, quat<T> b) {
     return bits_equal(a.w, b.w) && bits_equal(a.x, b.x) && bits_equal(a.y, b.y) &&
            bits_equal(a.z, b.z);
 }
-template <class T> bool all_nan(quat<T> q) {
-    return std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z);
-}
 template <class T> bool canonical_q(quat<T> q) {
     return q.w > T(0) ||
            (!(q.w < T(0)) &&

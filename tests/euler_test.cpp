@@ -3,6 +3,7 @@
 // convention here, 10⁵ in euler_property_test.cpp), gimbal lock at every distance, the laws
 // (intrinsic ABC = extrinsic CBA, q ≡ −q, the lecture's example), compile-time = run-time
 // conventions, failure policy, gimbal_lock_distance and nearest_euler.
+#include "support/compare.hpp"
 #include "support/euler_reference.hpp"
 #include "support/samples.hpp"
 #include "support/scalar_types.hpp"
@@ -53,22 +54,6 @@ template <class T> long double abs_diff(T a, T b) {
 }
 #define EXPECT_CLOSE(a, b, tolerance)                                                              \
     EXPECT_LE(abs_diff(a, b), static_cast<long double>(tolerance)) << #a " vs " #b << ": "
-
-template <class T> bool same_bits(T a, T b) {
-    return (a == b && std::signbit(a) == std::signbit(b)) || (a != a && b != b);
-}
-template <class T> bool same_bits(euler_angles<T> a, euler_angles<T> b) {
-    return same_bits(a.first, b.first) && same_bits(a.second, b.second) &&
-           same_bits(a.third, b.third);
-}
-template <class T> bool same_bits(quat<T> a, quat<T> b) {
-    return same_bits(a.w, b.w) && same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
-template <class T> bool same_bits(const mat3<T>& a, const mat3<T>& b) {
-    for (int i = 0; i < 9; ++i)
-        if (!same_bits(a.e[i], b.e[i])) return false;
-    return true;
-}
 
 // Rotation distance, in ε, between q/‖q‖ and the exact rotation of the triple e.
 template <class T> double reconstruction_error(euler_convention c, quat<T> q, euler_angles<T> e) {

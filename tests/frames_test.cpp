@@ -10,6 +10,7 @@
 #include <gyro/rigid.hpp>
 #include <gyro/rotation_matrix.hpp>
 
+#include "support/compare.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
 #include "support/scalar_types.hpp"
@@ -17,7 +18,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -43,23 +43,6 @@ constexpr std::array<coordinate_system, 11> all_systems = {
     cs::gltf, cs::opengl_camera, cs::unity, cs::unreal,        cs::blender, cs::ros_body,
     cs::enu,  cs::ned,           cs::frd,   cs::opencv_camera, cs::godot};
 
-// Equal values with equal signs of zero (long double has padding bytes: no memcmp).
-template <class T> bool same_bits(T a, T b) {
-    return (std::isnan(a) && std::isnan(b)) ||
-           (!(a < b) && !(b < a) && std::signbit(a) == std::signbit(b));
-}
-template <class T> bool same_bits(quat<T> a, quat<T> b) {
-    return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z) && same_bits(a.w, b.w);
-}
-template <class T> T max_abs_diff(vec3<T> a, vec3<T> b) {
-    return std::max({std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)});
-}
-template <class T> T max_abs_diff(const mat3<T>& a, const mat3<T>& b) {
-    T m = 0;
-    for (int i = 0; i < 9; ++i)
-        m = std::max(m, std::fabs(a.e[i] - b.e[i]));
-    return m;
-}
 template <class T> T distance(quat<T> a, quat<T> b) { return gyro::angle(a, b); }
 
 template <class T> quat<T> random_unit(std::mt19937_64& g) {

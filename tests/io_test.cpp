@@ -4,6 +4,7 @@
 // (GYRO_ENABLE_STD_FORMAT; not with GCC 12's libstdc++).
 #include <gyro/io.hpp>
 
+#include "support/compare.hpp"
 #include "support/dual.hpp"
 #include "support/samples.hpp"
 #include "support/scalar_types.hpp"
@@ -30,22 +31,8 @@ template <class X> std::string text(const X& x) {
     os << x;
     return os.str();
 }
-/// Same value and sign (so −0 ≠ +0), NaN equal to NaN of the same sign; no memcmp: long double has
-/// padding bytes.
-template <class T> bool same_bits(T a, T b) {
-    return std::signbit(a) == std::signbit(b) && (a == b || (a != a && b != b));
-}
-template <class T> bool same_bits(quat<T> a, quat<T> b) {
-    return same_bits(a.w, b.w) && same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
-template <class T> bool same_bits(vec3<T> a, vec3<T> b) {
-    return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
-template <class T> bool same_bits(const mat3<T>& a, const mat3<T>& b) {
-    for (int i = 0; i < 9; ++i)
-        if (!same_bits(a.e[i], b.e[i])) return false;
-    return true;
-}
+using gyro_test::same_bits;              // −0 ≠ +0, NaN = NaN
+using gyro_test::same_bits_and_nan_sign; // and −NaN ≠ +NaN
 
 template <class T> class Io : public ::testing::Test {};
 using Scalars = gyro_test::scalar_types;
@@ -109,7 +96,7 @@ TYPED_TEST(Io, shortest_output_reads_back_bit_for_bit) {
     for (const quat<T>& q : qs) {
         const std::optional<quat<T>> p = parse<quat<T>>(text(q));
         ASSERT_TRUE(p.has_value()) << text(q);
-        EXPECT_TRUE(same_bits(*p, q)) << text(q);
+        EXPECT_TRUE(same_bits_and_nan_sign(*p, q)) << text(q); // NaN's sign too
     }
     for (const vec3<T>& v : gyro_test::edge_vectors<T>()) {
         const std::optional<vec3<T>> p = parse<vec3<T>>(text(v));

@@ -7,6 +7,7 @@
 // NaN code for NaN, ±∞ and zero (the edge cases named in docs/edge_cases.md).
 #include <gyro/packed.hpp>
 
+#include "support/compare.hpp"
 #include "support/property.hpp"
 #include "support/reference.hpp"
 #include "support/tolerance.hpp"
@@ -174,9 +175,6 @@ template <class T> bool is_canonical_unit(quat<T> q) {
     return std::fabs(n - T(1)) <= tol<T>(2) && !std::signbit(q.w) &&
            (q.w > T(0) || q.x > T(0) ||
             (!(q.x < T(0)) && (q.y > T(0) || (!(q.y < T(0)) && q.z >= T(0)))));
-}
-template <class T> bool all_nan(quat<T> q) {
-    return std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z);
 }
 
 // Random rotations, uniform and in the hard regions: all four near ½ (the dropped component is

@@ -5,6 +5,7 @@
 #include <gyro/complex.hpp>
 #include <gyro/quat.hpp>
 
+#include "support/compare.hpp"
 #include "support/contraction.hpp"
 #include "support/quat_checks.hpp"
 #include "support/reference.hpp"
@@ -34,44 +35,6 @@ TYPED_TEST_SUITE(Quat, scalar_types, );
 constexpr std::size_t unit_cases = 10000;
 
 // ---- helpers -----------------------------------------------------------------------------------
-template <class T> bool all_nan(quat<T> q) {
-    return std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z);
-}
-template <class T> bool all_nan(vec3<T> v) {
-    return std::isnan(v.x) && std::isnan(v.y) && std::isnan(v.z);
-}
-template <class T> bool all_nan(const mat3<T>& m) {
-    for (int i = 0; i < 9; ++i)
-        if (!std::isnan(m.e[i])) return false;
-    return true;
-}
-template <class T> bool all_finite(quat<T> q) {
-    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
-}
-/// Equal and with the same signs of zero (what "bit-exact" means for these values).
-template <class T> bool same_bits(T a, T b) { return a == b && std::signbit(a) == std::signbit(b); }
-template <class T> bool same_bits(quat<T> a, quat<T> b) {
-    return same_bits(a.w, b.w) && same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
-template <class T> bool same_bits(vec3<T> a, vec3<T> b) {
-    return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
-template <class T> T max_abs_diff(quat<T> a, quat<T> b) {
-    using std::fabs;
-    return gyro_test::nan_max(gyro_test::nan_max(fabs(a.w - b.w), fabs(a.x - b.x)),
-                              gyro_test::nan_max(fabs(a.y - b.y), fabs(a.z - b.z)));
-}
-template <class T> T max_abs_diff(vec3<T> a, vec3<T> b) {
-    using std::fabs;
-    return gyro_test::nan_max(gyro_test::nan_max(fabs(a.x - b.x), fabs(a.y - b.y)),
-                              fabs(a.z - b.z));
-}
-template <class T> T max_abs_diff(const mat3<T>& a, const mat3<T>& b) {
-    T m = 0;
-    for (int i = 0; i < 9; ++i)
-        m = gyro_test::nan_max(m, std::fabs(a.e[i] - b.e[i]));
-    return m;
-}
 template <class T> quat<T> Q(T w, T x, T y, T z) { return quat<T>::from_wxyz(w, x, y, z); }
 
 /// 10⁴ random unit quaternions and the edge cases.
@@ -278,9 +241,11 @@ TYPED_TEST(Quat, to_matrix_times_v_is_rotate_bit_for_bit) {
     using T = TypeParam;
     const auto qs = inputs<T>(14);
     const auto vs = random_vectors<T>(qs.size(), 15);
-    for (std::size_t i = 0; i < qs.size(); ++i)
-        EXPECT_TRUE(same_bits(gyro::to_matrix(qs[i]) * vs[i], gyro::rotate(qs[i], vs[i])))
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+        const vec3<T> r = gyro::rotate(qs[i], vs[i]);
+        EXPECT_TRUE(all_finite(r) && same_bits(gyro::to_matrix(qs[i]) * vs[i], r))
             << describe(qs[i]);
+    }
 }
 
 TYPED_TEST(Quat, rotation_preserves_length_orientation_and_the_origin) {

@@ -5,10 +5,11 @@
 
 #include <gyro/track.hpp>
 
+#include "support/compare.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 namespace {
@@ -21,15 +22,8 @@ template <class T> class EdgeTrack : public ::testing::Test {};
 using scalar_types = gyro_test::float_and_double;
 TYPED_TEST_SUITE(EdgeTrack, scalar_types, );
 
-template <class T> bool all_nan(quat<T> q) {
-    return std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z);
-}
-template <class T> bool all_nan(vec3<T> v) {
-    return std::isnan(v.x) && std::isnan(v.y) && std::isnan(v.z);
-}
-template <class T> bool same_bits(quat<T> a, quat<T> b) {
-    return std::memcmp(&a, &b, sizeof a) == 0;
-}
+using gyro_test::all_nan;
+using gyro_test::identical_bits; // memcmp: NaN payloads too
 /// Equal as values (a zero may differ in sign), without == on floating point.
 template <class T> bool same_value(T a, T b) { return !(a < b) && !(b < a) && !std::isnan(a); }
 template <class T> bool same_value(quat<T> a, quat<T> b) {
@@ -106,14 +100,14 @@ TYPED_TEST(EdgeTrack, one_key_gives_that_key_at_every_time_and_zero_rates) {
     for (interpolation m : {interpolation::step, interpolation::linear}) {
         const auto tr = gyro::rotation_track<T>::make(t, q, 1, m);
         for (T x : {T(-1e30), T(0), T(3), T(4), T(1e30)})
-            EXPECT_TRUE(same_bits(sample(tr, x), q[0]));
+            EXPECT_TRUE(identical_bits(sample(tr, x), q[0]));
     }
     const gyro::rotation_track_view<T> cv{t, g, 1, interpolation::cubic_spline};
-    EXPECT_TRUE(same_bits(sample(cv, T(7)), q[0]));
+    EXPECT_TRUE(identical_bits(sample(cv, T(7)), q[0]));
     const auto sp = gyro::rotation_spline<T>::fit(t, q, 1);
     ASSERT_EQ(sp.size(), 1u);
     for (T x : {T(-1), T(3), T(5)}) {
-        EXPECT_TRUE(same_bits(sample(sp, x), q[0]));
+        EXPECT_TRUE(identical_bits(sample(sp, x), q[0]));
         EXPECT_TRUE(is_zero(angular_velocity_body(sp, x)));
         EXPECT_TRUE(is_zero(angular_acceleration_body(sp, x)));
     }
@@ -134,16 +128,16 @@ TYPED_TEST(EdgeTrack, nan_time_gives_nan_and_infinite_times_clamp_with_zero_rate
         gyro::track_cursor c;
         EXPECT_TRUE(all_nan(sample(v, nan)));
         EXPECT_TRUE(all_nan(sample(v, nan, c)));
-        EXPECT_TRUE(same_bits(sample(v, -inf), q[0]));
-        EXPECT_TRUE(same_bits(sample(v, inf, c), q[3]));
+        EXPECT_TRUE(identical_bits(sample(v, -inf), q[0]));
+        EXPECT_TRUE(identical_bits(sample(v, inf, c), q[3]));
     }
     const auto sp = gyro::rotation_spline<T>::fit(t, q, 4);
     EXPECT_TRUE(all_nan(sample(sp, nan)));
     EXPECT_TRUE(all_nan(angular_velocity_body(sp, nan)));
     EXPECT_TRUE(all_nan(angular_velocity_world(sp, nan)));
     EXPECT_TRUE(all_nan(angular_acceleration_body(sp, nan)));
-    EXPECT_TRUE(same_bits(sample(sp, -inf), sp.keys()[0]));
-    EXPECT_TRUE(same_bits(sample(sp, inf), sp.keys()[3]));
+    EXPECT_TRUE(identical_bits(sample(sp, -inf), sp.keys()[0]));
+    EXPECT_TRUE(identical_bits(sample(sp, inf), sp.keys()[3]));
     EXPECT_TRUE(is_zero(angular_velocity_body(sp, inf)));
     EXPECT_TRUE(is_zero(angular_acceleration_body(sp, -inf)));
     const auto bs = gyro::rotation_bspline<T>::make(T(0), T(1), q, 4);
@@ -170,7 +164,7 @@ TYPED_TEST(EdgeTrack, keys_that_flip_sign_are_the_same_rotations_and_the_copies_
     const gyro::rotation_track_view<T> view{t, q, 3, interpolation::linear};
     const auto sp = gyro::rotation_spline<T>::fit(t, q, 3);
     for (T x : {T(0.25), T(1), T(1.5), T(2)}) {
-        EXPECT_TRUE(same_bits(tr.values()[1], a)); // the copy is (a, a, a)
+        EXPECT_TRUE(identical_bits(tr.values()[1], a)); // the copy is (a, a, a)
         EXPECT_LE(gyro::angle(sample(tr, x), a), 4 * gyro::epsilon<T>());
         EXPECT_LE(gyro::angle(sample(view, x), a), T(0));
         EXPECT_LE(gyro::angle(sample(sp, x), a), 4 * gyro::epsilon<T>());

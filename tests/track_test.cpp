@@ -6,6 +6,7 @@
 #include <gyro/gyro.hpp> // the umbrella includes track.hpp: no clash with the other headers
 #include <gyro/track.hpp>
 
+#include "support/compare.hpp"
 #include "support/reference.hpp"
 #include "support/scalar_types.hpp"
 #include "support/tolerance.hpp"
@@ -33,9 +34,6 @@ template <class T> class Track : public ::testing::Test {};
 using scalar_types = gyro_test::float_and_double;
 TYPED_TEST_SUITE(Track, scalar_types, );
 
-template <class T> bool same_bits(quat<T> a, quat<T> b) {
-    return std::memcmp(&a, &b, sizeof a) == 0;
-}
 /// Equal as values (a zero may differ in sign), without == on floating point.
 template <class T> bool same_value(quat<T> a, quat<T> b) {
     const auto eq = [](T x, T y) { return !(x < y) && !(y < x) && !std::isnan(x); };
@@ -88,9 +86,9 @@ TYPED_TEST(Track, every_mode_returns_the_keys_at_the_key_times_and_clamps_outsid
         for (std::size_t i = 0; i < 6; ++i)
             EXPECT_TRUE(same_value(sample(tr, k.t[i]), tr.values()[i])) << i;
         for (std::size_t i = 0; i < 6; ++i) // the view: bit for bit
-            EXPECT_TRUE(same_bits(sample(tr.view(), k.t[i]), tr.values()[i])) << i;
-        EXPECT_TRUE(same_bits(sample(tr, k.t[0] - T(5)), tr.values()[0]));
-        EXPECT_TRUE(same_bits(sample(tr, k.t[5] + T(5)), tr.values()[5]));
+            EXPECT_TRUE(identical_bits(sample(tr.view(), k.t[i]), tr.values()[i])) << i;
+        EXPECT_TRUE(identical_bits(sample(tr, k.t[0] - T(5)), tr.values()[0]));
+        EXPECT_TRUE(identical_bits(sample(tr, k.t[5] + T(5)), tr.values()[5]));
         // the copy is continuous and the same rotations as the input
         for (std::size_t i = 0; i < 6; ++i) {
             EXPECT_LE(ldist(tr.values()[i], lq(k.q[i])), L(0));
@@ -103,8 +101,8 @@ TYPED_TEST(Track, every_mode_returns_the_keys_at_the_key_times_and_clamps_outsid
         gyro::rotation_track<T>::make(k.t.data(), gltf.data(), 6, interpolation::cubic_spline);
     for (std::size_t i = 0; i < 6; ++i)
         EXPECT_LE(ldist(sample(cs, k.t[i]), lq(k.q[i])), L(tol<T>(2))) << i;
-    EXPECT_TRUE(same_bits(sample(cs, k.t[0] - T(1)), k.q[0]));
-    EXPECT_TRUE(same_bits(sample(cs, k.t[5] + T(1)), k.q[5]));
+    EXPECT_TRUE(identical_bits(sample(cs, k.t[0] - T(1)), k.q[0]));
+    EXPECT_TRUE(identical_bits(sample(cs, k.t[5] + T(1)), k.q[5]));
 }
 
 TYPED_TEST(Track, step_holds_the_previous_key_and_linear_is_the_shortest_arc_slerp) {
@@ -121,7 +119,7 @@ TYPED_TEST(Track, step_holds_the_previous_key_and_linear_is_the_shortest_arc_sle
         for (int j = 1; j < 16; ++j) {
             const T s = T(j) / T(16);
             const T t = k.t[i] + s * (k.t[i + 1] - k.t[i]);
-            EXPECT_TRUE(same_bits(sample(st, t), st.values()[i]));
+            EXPECT_TRUE(identical_bits(sample(st, t), st.values()[i]));
             const quat<T> a = sample(view, t), b = sample(lin, t);
             EXPECT_LE(ldist(a, lq(b)), L(tol<T>(4))); // the same rotation whatever the key signs
             // on the arc at the fraction s of the angle (the fraction as the code computed it)
@@ -188,7 +186,7 @@ TYPED_TEST(Track, a_cursor_gives_the_same_samples_forwards_backwards_and_at_rand
     const T t0 = k.t.front() - T(1), t1 = k.t.back() + T(1);
     for (int j = 0; j <= 400; ++j) { // forwards, several samples per segment
         const T t = t0 + (t1 - t0) * T(j) / T(400);
-        EXPECT_TRUE(same_bits(sample(tr, t, cur), sample(tr, t)));
+        EXPECT_TRUE(identical_bits(sample(tr, t, cur), sample(tr, t)));
         if (t > k.t.front() && t < k.t.back()) {
             ASSERT_LT(cur.segment + 1, k.t.size());
             EXPECT_LE(k.t[cur.segment], t);
@@ -197,16 +195,16 @@ TYPED_TEST(Track, a_cursor_gives_the_same_samples_forwards_backwards_and_at_rand
     }
     for (int j = 400; j >= 0; --j) { // backwards
         const T t = t0 + (t1 - t0) * T(j) / T(400);
-        EXPECT_TRUE(same_bits(sample(tr, t, cur), sample(tr, t)));
+        EXPECT_TRUE(identical_bits(sample(tr, t, cur), sample(tr, t)));
     }
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(0, 1);
     for (int j = 0; j < 200; ++j) { // random access
         const T t = t0 + (t1 - t0) * T(u(rng));
-        EXPECT_TRUE(same_bits(sample(tr, t, cur), sample(tr, t)));
+        EXPECT_TRUE(identical_bits(sample(tr, t, cur), sample(tr, t)));
     }
     gyro::track_cursor stale{1000}; // out of range: only a hint
-    EXPECT_TRUE(same_bits(sample(tr, k.t[3], stale), sample(tr, k.t[3])));
+    EXPECT_TRUE(identical_bits(sample(tr, k.t[3], stale), sample(tr, k.t[3])));
 }
 
 TYPED_TEST(Track, sample_tracks_equals_one_sample_per_track_bit_for_bit) {
@@ -238,10 +236,10 @@ TYPED_TEST(Track, sample_tracks_equals_one_sample_per_track_bit_for_bit) {
     for (T t : {T(-1), T(0.7), T(2.5), T(3.1), T(6), T(9.75), T(30), ks[5].t[2]}) {
         gyro::sample_tracks(views.data(), views.size(), t, out.data());
         for (std::size_t i = 0; i < 150; ++i)
-            EXPECT_TRUE(same_bits(out[i], sample(views[i], t))) << i << " t=" << t;
+            EXPECT_TRUE(identical_bits(out[i], sample(views[i], t))) << i << " t=" << t;
         gyro::sample_tracks(views.data(), views.size(), t, out.data(), cursors.data());
         for (std::size_t i = 0; i < 150; ++i)
-            EXPECT_TRUE(same_bits(out[i], sample(views[i], t))) << i << " t=" << t;
+            EXPECT_TRUE(identical_bits(out[i], sample(views[i], t))) << i << " t=" << t;
     }
 }
 
@@ -469,7 +467,7 @@ TYPED_TEST(Track, rotation_spline_is_exact_at_the_keys_and_c2_across_them) {
     ASSERT_TRUE(sp.converged());
     L wmax = 0, amax = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        EXPECT_TRUE(same_bits(sample(sp, k.t[i]), sp.keys()[i])) << i;
+        EXPECT_TRUE(identical_bits(sample(sp, k.t[i]), sp.keys()[i])) << i;
         EXPECT_LE(ldist(sp.keys()[i], lq(k.q[i])), L(0));
         wmax = rm::max_of(wmax, norm(lv(sp.key_rates()[i])));
         if (i + 1 < n) amax = rm::max_of(amax, norm(lv(angular_acceleration_body(sp, k.t[i]))));
@@ -616,8 +614,8 @@ TYPED_TEST(Track, kochanek_bartels_with_zero_parameters_is_squad_tangent_bit_for
         const auto kb =
             gyro::kochanek_bartels_tangents(k.q[i - 1], k.q[i], k.q[i + 1], T(0), T(0), T(0));
         const quat<T> s = gyro::squad_tangent(k.q[i - 1], k.q[i], k.q[i + 1]);
-        EXPECT_TRUE(same_bits(kb.incoming, s)) << i;
-        EXPECT_TRUE(same_bits(kb.outgoing, s)) << i;
+        EXPECT_TRUE(identical_bits(kb.incoming, s)) << i;
+        EXPECT_TRUE(identical_bits(kb.outgoing, s)) << i;
     }
 }
 

@@ -7,6 +7,7 @@
 #include <gyro/quat.hpp>
 #include <gyro/vec.hpp>
 
+#include "support/compare.hpp"
 #include "support/contraction.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
@@ -29,11 +30,6 @@ using gyro::vec3;
 template <class T> class Vec : public ::testing::Test {};
 using scalar_types = gyro_test::scalar_types;
 TYPED_TEST_SUITE(Vec, scalar_types, );
-
-template <class T> bool all_nan(vec3<T> v) {
-    return std::isnan(v.x) && std::isnan(v.y) && std::isnan(v.z);
-}
-template <class T> bool all_nan(vec2<T> v) { return std::isnan(v.x) && std::isnan(v.y); }
 
 TYPED_TEST(Vec, default_vectors_are_zero_and_components_are_in_order) {
     using T = TypeParam;

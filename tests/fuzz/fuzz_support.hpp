@@ -10,6 +10,8 @@
 
 #include <gyro/gyro.hpp>
 
+#include "../support/compare.hpp"
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -113,23 +115,8 @@ template <class T> bool finite(const gyro::mat3<T>& m) {
 template <class T> bool finite(gyro::euler_angles<T> e) {
     return finite(e.first) && finite(e.second) && finite(e.third);
 }
-template <class T> bool all_nan(gyro::quat<T> q) {
-    return std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z);
-}
-template <class T> bool all_nan(const gyro::mat3<T>& m) {
-    for (const T e : m.e)
-        if (!std::isnan(e)) return false;
-    return true;
-}
-template <class T> bool any_nan(gyro::quat<T> q) {
-    return std::isnan(q.w) || std::isnan(q.x) || std::isnan(q.y) || std::isnan(q.z);
-}
-template <class T> bool any_nan(gyro::vec3<T> v) {
-    return std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z);
-}
-template <class T> bool any_nan(gyro::euler_angles<T> e) {
-    return std::isnan(e.first) || std::isnan(e.second) || std::isnan(e.third);
-}
+using gyro_test::all_nan; // tests/support/compare.hpp, as in the unit tests
+using gyro_test::any_nan;
 template <class T> gyro::quat<L> wide(gyro::quat<T> q) {
     return gyro::quat<L>::from_wxyz(L(q.w), L(q.x), L(q.y), L(q.z));
 }

@@ -9,6 +9,7 @@
 #include <gyro/batch.hpp>
 #include <gyro/quat.hpp>
 
+#include "support/compare.hpp"
 #include "support/contraction.hpp"
 #include "support/glm_compat.hpp"
 #include "support/reference.hpp"
@@ -46,20 +47,6 @@ template <class T> std::vector<quat<T>> inputs(std::uint64_t seed) {
     for (const auto& q : edge_unit_quats<T>())
         qs.push_back(q);
     return qs;
-}
-template <class T> T max_abs_diff(quat<T> a, quat<T> b) {
-    return gyro_test::nan_max(gyro_test::nan_max(std::fabs(a.w - b.w), std::fabs(a.x - b.x)),
-                              gyro_test::nan_max(std::fabs(a.y - b.y), std::fabs(a.z - b.z)));
-}
-template <class T> T max_abs_diff(vec3<T> a, vec3<T> b) {
-    return gyro_test::nan_max(gyro_test::nan_max(std::fabs(a.x - b.x), std::fabs(a.y - b.y)),
-                              std::fabs(a.z - b.z));
-}
-template <class T> T max_abs_diff(const mat3<T>& a, const mat3<T>& b) {
-    T m = 0;
-    for (int i = 0; i < 9; ++i)
-        m = gyro_test::nan_max(m, std::fabs(a.e[i] - b.e[i]));
-    return m;
 }
 /// max(|Δw|, ‖Δu‖/‖u_ref‖) in ε (see quat_checks.hpp): relative for the vector part.
 template <class T, class R> double unit_quat_error(quat<T> q, rquat<R> r) {

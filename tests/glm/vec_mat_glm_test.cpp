@@ -6,6 +6,7 @@
 #include <gyro/mat.hpp>
 #include <gyro/vec.hpp>
 
+#include "support/compare.hpp"
 #include "support/contraction.hpp"
 #include "support/glm_compat.hpp"
 #include "support/reference.hpp"
@@ -39,10 +40,6 @@ TYPED_TEST_SUITE(VecMatGlm, glm_types, );
 
 constexpr std::size_t cases = 10000;
 
-template <class T> T max_abs_diff(vec3<T> a, vec3<T> b) {
-    return gyro_test::nan_max(gyro_test::nan_max(std::fabs(a.x - b.x), std::fabs(a.y - b.y)),
-                              std::fabs(a.z - b.z));
-}
 template <class T> mat3<T> random_matrix(const std::vector<T>& xs, std::size_t n) {
     mat3<T> m;
     for (int k = 0; k < 9; ++k)

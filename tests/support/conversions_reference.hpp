@@ -13,9 +13,12 @@
 //   is the input), perturbed(m, δ): m·(I + δN) with N standard normal, general_matrix(κ): R·H with
 //   H symmetric positive definite of condition number κ.
 //
-// Includes: support/reference.hpp, support/samples.hpp, gyro/rotation_matrix.hpp.
+// all_nan and the other comparisons: support/compare.hpp.
+//
+// Includes: support/compare.hpp, support/reference.hpp, support/samples.hpp, gyro/rotation_matrix.hpp.
 #pragma once
 
+#include "support/compare.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
 
@@ -135,15 +138,6 @@ template <class T, class R> double skew_ulp_error(const gyro::mat3<T>& a, const 
     const R n = norm(s);
     if (n == 0) return static_cast<double>(norm(skew_vee(promote(a))) / ulp_of<T>(R(1)));
     return static_cast<double>(norm(skew_vee(promote(a)) - s) / ulp_of<T>(n));
-}
-template <class T> bool all_nan(const gyro::mat3<T>& m) {
-    for (const T x : m.e)
-        if (x == x) return false;
-    return true;
-}
-template <class T> bool all_nan(gyro::vec3<T> v) { return v.x != v.x && v.y != v.y && v.z != v.z; }
-template <class T> bool all_nan(gyro::quat<T> q) {
-    return q.w != q.w && q.x != q.x && q.y != q.y && q.z != q.z;
 }
 
 // ---- sample matrices ---------------------------------------------------------------------------

@@ -1,15 +1,17 @@
 // tests/support/edge_cases.hpp — helpers of the edge-case tests (tests/<header>_edge_test.cpp) and
-// of the NaN/Inf sweep (tests/gyro_edge_test.cpp): the components of every gyro value as an array,
-// "all NaN" / "any NaN" / "all finite" over them, bit-exact comparison that tells −0 from +0, and
-// the hostile scalar values (NaN, ±∞, ±0, denormals, the smallest normal, huge, the largest finite)
-// the sweep combines.
+// of the NaN/Inf sweep (tests/gyro_edge_test.cpp): the comparisons of support/compare.hpp (the
+// components of every gyro value as an array, "all NaN" / "any NaN" / "all finite" over them,
+// bit-exact comparison that tells −0 from +0) named in gyro_test::edge too, and the hostile scalar
+// values (NaN, ±∞, ±0, denormals, the smallest normal, huge, the largest finite) the sweep combines.
 //
 // docs/edge_cases.md lists every documented answer and the test that checks it.
 //
-// Includes: gyro/gyro.hpp, gyro/interpolate.hpp, <array>, <cmath>, <limits>, <optional>, <vector>.
+// Includes: gyro/gyro.hpp, gyro/interpolate.hpp, support/compare.hpp, support/nan_max.hpp, <array>,
+// <cmath>, <limits>, <optional>, <vector>.
 #pragma once
 
 #include <gyro/gyro.hpp>
+#include "support/compare.hpp"
 #include "support/nan_max.hpp"
 #include <gyro/interpolate.hpp>
 
@@ -32,74 +34,22 @@ template <class T> T denorm_v() { return lim<T>::denorm_min(); }
 /// 2^e as a T (exact).
 template <class T> T pow2(int e) { return std::ldexp(T(1), e); }
 
-// ---- the components of a value, as an array ---------------------------------------------------
-template <class T> std::array<T, 1> parts(T x) { return {x}; }
-template <class T> std::array<T, 2> parts(gyro::vec2<T> v) { return {v.x, v.y}; }
-template <class T> std::array<T, 3> parts(gyro::vec3<T> v) { return {v.x, v.y, v.z}; }
-template <class T> std::array<T, 2> parts(gyro::complex<T> c) { return {c.re, c.im}; }
-template <class T> std::array<T, 4> parts(gyro::quat<T> q) { return {q.w, q.x, q.y, q.z}; }
-template <class T> std::array<T, 4> parts(const gyro::mat2<T>& m) {
-    return {m.e[0], m.e[1], m.e[2], m.e[3]};
-}
-template <class T> std::array<T, 9> parts(const gyro::mat3<T>& m) {
-    std::array<T, 9> a{};
-    for (std::size_t i = 0; i < 9; ++i)
-        a[i] = m.e[i];
-    return a;
-}
-template <class T> std::array<T, 3> parts(gyro::euler_angles<T> e) {
-    return {e.first, e.second, e.third};
-}
-template <class T> std::array<T, 4> parts(const gyro::axis_angle<T>& a) {
-    return {a.axis.x, a.axis.y, a.axis.z, a.angle};
-}
+// The components as an array, NaN / finiteness tests and exact comparison: support/compare.hpp
+// (one definition for every test), named here too for the `using namespace gyro_test::edge` users.
+using gyro_test::all_finite;
+using gyro_test::all_nan;
+using gyro_test::any_nan;
+using gyro_test::max_abs_diff;
+using gyro_test::parts;
+using gyro_test::same_bits;
+using gyro_test::same_scalar;
 
-template <class X> bool all_nan(const X& x) {
-    for (const auto v : parts(x))
-        if (!std::isnan(v)) return false;
-    return true;
-}
-template <class X> bool any_nan(const X& x) {
-    for (const auto v : parts(x))
-        if (std::isnan(v)) return true;
-    return false;
-}
-template <class X> bool all_finite(const X& x) {
-    for (const auto v : parts(x))
-        if (!std::isfinite(v)) return false;
-    return true;
-}
-/// An empty optional counts as "NaN" (the refusal of a try_ function).
-template <class X> bool any_nan(const std::optional<X>& x) { return !x || any_nan(*x); }
-template <class X> bool all_finite(const std::optional<X>& x) { return x && all_finite(*x); }
-
-/// Equal, with the same sign of zero, or both NaN: what "exactly" means in docs/edge_cases.md.
-template <class T> bool same_scalar(T a, T b) {
-    if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
-    return gyro::detail::exact_eq(a, b) && std::signbit(a) == std::signbit(b);
-}
-template <class X> bool same_bits(const X& a, const X& b) {
-    const auto pa = parts(a), pb = parts(b);
-    for (std::size_t i = 0; i < pa.size(); ++i)
-        if (!same_scalar(pa[i], pb[i])) return false;
-    return true;
-}
 /// The 3×3 identity bit for bit (+0 off the diagonal, not −0).
 template <class T> inline bool is_identity_exactly(const gyro::mat3<T>& m) {
     return same_bits(m, gyro::mat3<T>::identity());
 }
-/// Largest |a_i − b_i| over the components, as a T (NaN if any component is NaN).
-template <class X> auto max_diff(const X& a, const X& b) {
-    const auto pa = parts(a), pb = parts(b);
-    using T = typename decltype(pa)::value_type;
-    T worst = T(0);
-    for (std::size_t i = 0; i < pa.size(); ++i) {
-        const T d = std::fabs(pa[i] - pb[i]);
-        if (std::isnan(d)) return lim<T>::quiet_NaN();
-        if (d > worst) worst = d;
-    }
-    return worst;
-}
+/// Largest |a_i − b_i| over the components, as a T (NaN if any component is NaN): max_abs_diff.
+template <class X> auto max_diff(const X& a, const X& b) { return max_abs_diff(a, b); }
 /// k machine epsilons.
 template <class T> T eps(double k) { return static_cast<T>(k) * lim<T>::epsilon(); }
 

@@ -5,13 +5,14 @@
 // ignored by GLM 0.9.9). Each TU defines its macro before including this file, and the cases must
 // pass unchanged in all three: the conversions go by member name, never by memory or argument order.
 //
-// Includes: gyro/interop/glm.hpp, gyro/rotation_matrix.hpp, support/samples.hpp, GLM's gtc/gtx
-// quaternion and matrix headers, <gtest/gtest.h>.
+// Includes: gyro/interop/glm.hpp, gyro/rotation_matrix.hpp, support/compare.hpp,
+// support/samples.hpp, GLM's gtc/gtx quaternion and matrix headers, <gtest/gtest.h>.
 #pragma once
 
 #include <gyro/interop/glm.hpp>
 #include <gyro/quat.hpp>
 
+#include "support/compare.hpp"
 #include "support/samples.hpp"
 #include "support/scalar_types.hpp"
 
@@ -21,7 +22,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 namespace gyro_interop_test {
@@ -32,10 +32,7 @@ template <class T> class InteropGlm : public ::testing::Test {};
 using Scalars = gyro_test::float_and_double;
 TYPED_TEST_SUITE(InteropGlm, Scalars, );
 
-template <class T> bool same_bits(T a, T b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
-template <class T> bool same_bits(quat<T> a, quat<T> b) {
-    return same_bits(a.w, b.w) && same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
+using gyro_test::identical_bits; // memcmp: NaN payloads too
 template <class T> T max_entry_difference(const mat3<T>& a, const mat3<T>& b) {
     T d = T(0);
     for (int i = 0; i < 9; ++i)
@@ -69,7 +66,7 @@ TYPED_TEST(InteropGlm, quaternion_components_are_converted_by_name) {
 TYPED_TEST(InteropGlm, round_trips_are_bit_exact) {
     using T = TypeParam;
     for (const quat<T>& q : gyro_test::random_unit_quats<T>(200, 3)) {
-        EXPECT_TRUE(same_bits(from_glm(to_glm(q)), q));
+        EXPECT_TRUE(identical_bits(from_glm(to_glm(q)), q));
         EXPECT_EQ(from_glm(to_glm(q.vec())), q.vec());
         const mat3<T> m = to_matrix(q);
         EXPECT_EQ(from_glm(to_glm(m)), m);
@@ -82,7 +79,7 @@ TYPED_TEST(InteropGlm, round_trips_are_bit_exact) {
     // Signed zeros and NaN survive.
     const T n = std::numeric_limits<T>::quiet_NaN();
     const quat<T> odd = quat<T>::from_wxyz(T(-0.0), n, T(0), -std::numeric_limits<T>::infinity());
-    EXPECT_TRUE(same_bits(from_glm(to_glm(odd)), odd));
+    EXPECT_TRUE(identical_bits(from_glm(to_glm(odd)), odd));
 }
 
 TYPED_TEST(InteropGlm, matrices_map_row_and_column_to_glms_column_then_row) {
@@ -154,7 +151,7 @@ TYPED_TEST(InteropGlm, other_glm_qualifiers_convert_too) {
     using T = TypeParam;
     const quat<T> q = quat<T>::from_rotation_vector(vec3<T>{T(0.1), T(0.2), T(0.3)});
     const glm::qua<T, glm::packed_lowp> p = to_glm<glm::packed_lowp>(q);
-    EXPECT_TRUE(same_bits(from_glm(p), q));
+    EXPECT_TRUE(identical_bits(from_glm(p), q));
     const glm::vec<3, T, glm::packed_mediump> v = to_glm<glm::packed_mediump>(q.vec());
     EXPECT_EQ(from_glm(v), q.vec());
     const glm::mat<3, 3, T, glm::packed_highp> m = to_glm<glm::packed_highp>(to_matrix(q));
