@@ -69,7 +69,7 @@ TYPED_TEST(EdgeAxisAngle,
     for (const quat<T> q : {Q<T>(d, d, 0, 0), Q<T>(m, m, 0, 0), Q<T>(m, m, m, m)}) {
         const axis_angle<T> a = to_axis_angle(q);
         const axis_angle<T> r = to_axis_angle(normalize(q));
-        EXPECT_LE(max_diff(a, r), eps<T>(2)) << q.w;
+        EXPECT_LE(max_diff(a, r), tol<T>(2)) << q.w;
     }
 }
 TYPED_TEST(EdgeAxisAngle, to_axis_angle_of_a_singular_matrix_fails_the_precondition_check) {

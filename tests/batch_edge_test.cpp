@@ -86,7 +86,7 @@ TYPED_TEST(EdgeBatch, a_non_unit_or_zero_quaternion_fails_the_precondition_check
     // zero quaternion gives NaN everywhere (0/0).
     rotate(T(2) * qa<T>(), in, out, 3);
     for (int i = 0; i < 3; ++i)
-        EXPECT_LE(max_diff(out[i], rotate(qa<T>(), in[i])), eps<T>(4));
+        EXPECT_LE(max_diff(out[i], rotate(qa<T>(), in[i])), tol<T>(4));
     rotate(Q<T>(0, 0, 0, 0), in, out, 3);
     for (int i = 0; i < 3; ++i)
         EXPECT_TRUE(all_nan(out[i]));

@@ -48,9 +48,9 @@ TYPED_TEST(EdgeComplex, division_by_a_denormal_or_huge_divisor_neither_underflow
     using T = TypeParam;
     const T d = denorm_v<T>(), m = max_v<T>();
     EXPECT_TRUE(same_bits(complex<T>{d, 0} / complex<T>{d, 0}, complex<T>{1, 0}));
-    EXPECT_LE(max_diff(complex<T>{0, 2 * d} / complex<T>{d, d}, complex<T>{1, 1}), eps<T>(2));
+    EXPECT_LE(max_diff(complex<T>{0, 2 * d} / complex<T>{d, d}, complex<T>{1, 1}), tol<T>(2));
     EXPECT_LE(max_diff(complex<T>{m, 0} / complex<T>{m, m}, complex<T>{T(0.5), T(-0.5)}),
-              eps<T>(2));
+              tol<T>(2));
 }
 TYPED_TEST(EdgeComplex, inverse_of_zero_is_nan_and_of_the_smallest_denormal_overflows_to_infinity) {
     using T = TypeParam;
@@ -67,7 +67,7 @@ TYPED_TEST(EdgeComplex, normalize_of_zero_nan_or_infinity_is_nan_and_of_denormal
     EXPECT_TRUE(all_nan(normalize(complex<T>{0, inf_v<T>()})));
     EXPECT_TRUE(same_bits(normalize(complex<T>{-denorm_v<T>(), 0}), complex<T>{-1, 0}));
     const complex<T> h = normalize(complex<T>{max_v<T>(), max_v<T>()});
-    EXPECT_LE(max_diff(h, complex<T>{std::sqrt(T(0.5)), std::sqrt(T(0.5))}), eps<T>(1));
+    EXPECT_LE(max_diff(h, complex<T>{std::sqrt(T(0.5)), std::sqrt(T(0.5))}), tol<T>(1));
 }
 TYPED_TEST(EdgeComplex, from_angle_and_polar_of_nan_or_infinity_are_nan) {
     using T = TypeParam;
@@ -76,7 +76,7 @@ TYPED_TEST(EdgeComplex, from_angle_and_polar_of_nan_or_infinity_are_nan) {
     EXPECT_TRUE(all_nan(polar(T(1), -inf_v<T>())));
     EXPECT_TRUE(all_nan(polar(nan_v<T>(), T(1))));
     const complex<T> far = from_angle(T(1e8)); // huge but finite: a unit number
-    EXPECT_LE(std::fabs(abs(far) - T(1)), eps<T>(2));
+    EXPECT_LE(std::fabs(abs(far) - T(1)), tol<T>(2));
 }
 TYPED_TEST(EdgeComplex, exp_of_minus_infinity_is_zero_and_of_nan_is_nan) {
     using T = TypeParam;

@@ -51,8 +51,8 @@ TYPED_TEST(EdgeConstruct, rotation_between_opposite_directions_is_the_documented
     const vec3<T> v{1, -2, 3};
     const quat<T> q = rotation_between(v, -v);
     EXPECT_TRUE(same_scalar(q.w, T(0)));
-    EXPECT_LE(std::fabs(dot(q.vec(), v)), eps<T>(4)); // the axis is perpendicular to v
-    EXPECT_TRUE(maps(q, v, -v, eps<T>(4)));
+    EXPECT_LE(std::fabs(dot(q.vec(), v)), tol<T>(4)); // the axis is perpendicular to v
+    EXPECT_TRUE(maps(q, v, -v, tol<T>(4)));
 }
 TYPED_TEST(EdgeConstruct, rotation_between_zero_nan_or_infinite_vectors_is_all_nan) {
     using T = TypeParam;
@@ -68,8 +68,8 @@ TYPED_TEST(EdgeConstruct, rotation_between_denormal_and_huge_vectors_ignores_the
     using T = TypeParam;
     const T d = denorm_v<T>(), m = max_v<T>();
     const quat<T> ref = rotation_between(vec3<T>{1, 0, 0}, vec3<T>{0, 1, 1});
-    EXPECT_LE(max_diff(rotation_between(vec3<T>{d, 0, 0}, vec3<T>{0, m, m}), ref), eps<T>(2));
-    EXPECT_LE(max_diff(rotation_between(vec3<T>{m, 0, 0}, vec3<T>{0, d, d}), ref), eps<T>(2));
+    EXPECT_LE(max_diff(rotation_between(vec3<T>{d, 0, 0}, vec3<T>{0, m, m}), ref), tol<T>(2));
+    EXPECT_LE(max_diff(rotation_between(vec3<T>{m, 0, 0}, vec3<T>{0, d, d}), ref), tol<T>(2));
     EXPECT_TRUE(try_rotation_between(vec3<T>{d, 0, 0}, vec3<T>{0, m, m}).has_value());
 }
 
@@ -90,9 +90,9 @@ TYPED_TEST(EdgeConstruct, look_rotation_of_denormal_and_huge_vectors_ignores_the
     using T = TypeParam;
     const T d = denorm_v<T>(), m = max_v<T>();
     const quat<T> ref = look_rotation(vec3<T>{1, 0, 0}, vec3<T>{0, 0, 1});
-    EXPECT_LE(max_diff(look_rotation(vec3<T>{d, 0, 0}, vec3<T>{0, 0, m}), ref), eps<T>(2));
+    EXPECT_LE(max_diff(look_rotation(vec3<T>{d, 0, 0}, vec3<T>{0, 0, m}), ref), tol<T>(2));
     EXPECT_LE(max_diff(view_rotation(vec3<T>{m, 0, 0}, vec3<T>{0, 0, d}), conjugate(ref)),
-              eps<T>(2));
+              tol<T>(2));
 }
 
 // ---- random_rotation ------------------------------------------------------------------------------
@@ -102,7 +102,7 @@ TYPED_TEST(EdgeConstruct,
     for (const std::uint32_t v : {0u, 0xffffffffu, 0x80000000u}) {
         constant_generator g{v};
         const quat<T> q = random_rotation<T>(g);
-        EXPECT_LE(unit_error(q), eps<T>(2)) << v;
+        EXPECT_LE(unit_error(q), tol<T>(2)) << v;
         EXPECT_GE(q.w, T(0)) << v;
     }
 }
@@ -165,7 +165,7 @@ TYPED_TEST(EdgeConstruct, mean_of_q_and_minus_q_is_canonical_q) {
     using T = TypeParam;
     const quat<T> a = normalize(Q<T>(1, 2, 3, 4));
     const quat<T> q[3] = {a, -a, a};
-    EXPECT_LE(max_diff(mean(q, 3), a), eps<T>(4));
+    EXPECT_LE(max_diff(mean(q, 3), a), tol<T>(4));
 }
 TYPED_TEST(EdgeConstruct, mean_of_zero_quaternions_only_is_all_nan) {
     using T = TypeParam;

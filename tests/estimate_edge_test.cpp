@@ -65,15 +65,15 @@ TYPED_TEST(EdgeEstimate, align_with_one_infinite_weight_aligns_that_pair_exactly
     t[1] = t[1] + vec3<T>{T(0.1), T(-0.2), T(0.05)}; // noise on a secondary pair
     const T w[3] = {inf_v<T>(), T(1), T(2)};
     const alignment<T> a = align(f, t, w, 3);
-    EXPECT_LE(max_diff(rotate(a.rotation, normalize(f[0])), normalize(t[0])), eps<T>(8));
+    EXPECT_LE(max_diff(rotate(a.rotation, normalize(f[0])), normalize(t[0])), tol<T>(8));
     EXPECT_TRUE(all_nan(a.sensitivity));
     EXPECT_TRUE(std::isfinite(a.rssd));
     // The limit: a large finite weight gives nearly the same rotation.
-    const T big[3] = {T(1) / std::sqrt(eps<T>(1)), T(1), T(2)};
-    EXPECT_LE(distance(align(f, t, big, 3).rotation, a.rotation), T(64) * std::sqrt(eps<T>(1)));
+    const T big[3] = {T(1) / std::sqrt(tol<T>(1)), T(1), T(2)};
+    EXPECT_LE(distance(align(f, t, big, 3).rotation, a.rotation), T(64) * std::sqrt(tol<T>(1)));
     // Noise-free data: the rotation itself.
     const vec3<T> clean[3] = {rotate(q, f[0]), rotate(q, f[1]), rotate(q, f[2])};
-    EXPECT_LE(distance(align(f, clean, w, 3).rotation, q), eps<T>(16));
+    EXPECT_LE(distance(align(f, clean, w, 3).rotation, q), tol<T>(16));
     // A zero primary vector: NaN.
     const vec3<T> f0[2] = {{0, 0, 0}, {1, 0, 0}};
     EXPECT_TRUE(all_nan_alignment(align(f0, t, w, 2)));
@@ -83,9 +83,9 @@ TYPED_TEST(EdgeEstimate, align_of_one_pair_is_rotation_between_and_antiparallel_
     using T = TypeParam;
     const vec3<T> f{T(1), T(2), T(3)}, t{T(-2), T(0.5), T(1)};
     const alignment<T> a = align(&f, &t, 1);
-    EXPECT_LE(distance(a.rotation, rotation_between(f, t)), eps<T>(4));
+    EXPECT_LE(distance(a.rotation, rotation_between(f, t)), tol<T>(4));
     EXPECT_TRUE(all_nan(a.sensitivity));
-    EXPECT_LE(std::fabs(a.rssd - length(t - rotate(a.rotation, f))), eps<T>(16) * length(t));
+    EXPECT_LE(std::fabs(a.rssd - length(t - rotate(a.rotation, f))), tol<T>(16) * length(t));
     // x̂ → −x̂: rotation_between's documented half turn about z, exactly.
     const vec3<T> x{T(1), T(0), T(0)}, mx{T(-1), T(0), T(0)};
     const alignment<T> h = align(&x, &mx, 1);
@@ -98,11 +98,11 @@ TYPED_TEST(EdgeEstimate, align_of_collinear_sets_is_the_shortest_arc_between_the
     const vec3<T> d{T(1), T(-2), T(2)}, e{T(0), T(3), T(4)};
     const vec3<T> f[3] = {d, T(2) * d, T(-1) * d}, t[3] = {e, T(2) * e, T(-1) * e};
     const alignment<T> a = align(f, t, 3);
-    EXPECT_LE(distance(a.rotation, rotation_between(d, e)), eps<T>(4));
+    EXPECT_LE(distance(a.rotation, rotation_between(d, e)), tol<T>(4));
     EXPECT_TRUE(all_nan(a.sensitivity));
     // Antiparallel collinear sets: the same half turn as for one pair.
     const vec3<T> mf[2] = {d, T(4) * d}, mt[2] = {T(-1) * d, T(-4) * d};
-    EXPECT_LE(distance(align(mf, mt, 2).rotation, rotation_between(d, T(-1) * d)), eps<T>(4));
+    EXPECT_LE(distance(align(mf, mt, 2).rotation, rotation_between(d, T(-1) * d)), tol<T>(4));
 }
 
 TYPED_TEST(EdgeEstimate, align_of_zero_or_cancelling_vectors_is_the_identity) {
@@ -111,14 +111,14 @@ TYPED_TEST(EdgeEstimate, align_of_zero_or_cancelling_vectors_is_the_identity) {
     const alignment<T> a = align(z, t, 2);
     EXPECT_TRUE(same_bits(a.rotation, quat<T>::identity()));
     EXPECT_TRUE(all_nan(a.sensitivity));
-    EXPECT_LE(std::fabs(a.rssd - std::sqrt(T(15))), eps<T>(4));
+    EXPECT_LE(std::fabs(a.rssd - std::sqrt(T(15))), tol<T>(4));
     // x̂ → ŷ and x̂ → −ŷ cancel: B = 0.
     const vec3<T> f2[2] = {{1, 0, 0}, {1, 0, 0}}, t2[2] = {{0, 1, 0}, {0, -1, 0}};
     EXPECT_TRUE(same_bits(align(f2, t2, 2).rotation, quat<T>::identity()));
     // A reflection-like set (z flipped): the minimizer nearest the identity is the identity.
     const vec3<T> f3[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
                   t3[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, -1}};
-    EXPECT_LE(angle(align(f3, t3, 3).rotation), eps<T>(4));
+    EXPECT_LE(angle(align(f3, t3, 3).rotation), tol<T>(4));
 }
 
 TYPED_TEST(EdgeEstimate, align_ignores_zero_weight_pairs_and_denormal_or_huge_scales) {
@@ -129,7 +129,7 @@ TYPED_TEST(EdgeEstimate, align_ignores_zero_weight_pairs_and_denormal_or_huge_sc
         t[i] = rotate(q, f[i]);
     t[3] = vec3<T>{T(100), T(0), T(0)}; // a wild pair with weight 0
     const T w[4] = {T(1), T(1), T(1), T(0)};
-    EXPECT_LE(distance(align(f, t, w, 4).rotation, q), eps<T>(8));
+    EXPECT_LE(distance(align(f, t, w, 4).rotation, q), tol<T>(8));
     // Scaling every vector by 2^±(max_exp/4) changes nothing but rssd's scale.
     const T k = pow2<T>(std::numeric_limits<T>::max_exponent / 4);
     for (const T s : {k, T(1) / k}) {
@@ -138,7 +138,7 @@ TYPED_TEST(EdgeEstimate, align_ignores_zero_weight_pairs_and_denormal_or_huge_sc
             fs[i] = s * f[i];
             ts[i] = s * t[i];
         }
-        EXPECT_LE(distance(align(fs, ts, 3).rotation, q), eps<T>(8));
+        EXPECT_LE(distance(align(fs, ts, 3).rotation, q), tol<T>(8));
     }
 }
 
@@ -147,16 +147,16 @@ TYPED_TEST(EdgeEstimate, align_rigid_and_similarity_of_one_point_are_a_pure_tran
     const vec3<T> p{T(1), T(2), T(3)}, r{T(-4), T(0), T(0.5)};
     const rigid_alignment<T> a = align_rigid(&p, &r, 1);
     EXPECT_TRUE(same_bits(a.rotation, quat<T>::identity()));
-    EXPECT_LE(max_diff(a.translation, r - p), eps<T>(8));
+    EXPECT_LE(max_diff(a.translation, r - p), tol<T>(8));
     const similarity_alignment<T> s = align_similarity(&p, &r, 1);
     EXPECT_TRUE(same_bits(s.rotation, quat<T>::identity()));
     EXPECT_TRUE(same_bits(s.scale, T(1)));
-    EXPECT_LE(max_diff(s.translation, r - p), eps<T>(8));
+    EXPECT_LE(max_diff(s.translation, r - p), tol<T>(8));
     // Coincident to points: scale 0, the translation is that point.
     const vec3<T> f[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, t[3] = {r, r, r};
     const similarity_alignment<T> c = align_similarity(f, t, 3);
     EXPECT_TRUE(same_bits(c.scale, T(0)));
-    EXPECT_LE(max_diff(c.translation, r), eps<T>(8));
+    EXPECT_LE(max_diff(c.translation, r), tol<T>(8));
 }
 
 // ---- averages -----------------------------------------------------------------------------------
@@ -206,14 +206,14 @@ TYPED_TEST(EdgeEstimate, geodesic_mean_of_rotations_spread_over_the_sphere_is_a_
         qs[i] = g[i];
     for (const std::size_t n : {std::size_t(4), std::size_t(12)}) {
         const quat<T> m = geodesic_mean(qs, n), md = geodesic_median(qs, n);
-        EXPECT_LE(unit_error(m), eps<T>(4));
-        EXPECT_LE(unit_error(md), eps<T>(4));
+        EXPECT_LE(unit_error(m), tol<T>(4));
+        EXPECT_LE(unit_error(md), tol<T>(4));
         EXPECT_FALSE(m.w < T(0) || md.w < T(0));
     }
     // Two rotations a half turn apart (the identity and a half turn): a point of the geodesic
     // between them, a quarter turn from each.
     const quat<T> two[2] = {quat<T>::identity(), Q<T>(0, 0, 0, 1)};
-    EXPECT_LE(std::fabs(angle(geodesic_mean(two, 2)) - half_pi<T>), eps<T>(16));
+    EXPECT_LE(std::fabs(angle(geodesic_mean(two, 2)) - half_pi<T>), tol<T>(16));
 }
 
 // ---- groups -------------------------------------------------------------------------------------
@@ -237,8 +237,8 @@ TYPED_TEST(EdgeEstimate, reduce_of_nan_is_nan_and_of_a_group_element_is_the_iden
     EXPECT_TRUE(all_nan(reduce(Q<T>(nan_v<T>(), 0, 0, 0), o)));
     EXPECT_TRUE(all_nan(reduce(o, Q<T>(1, nan_v<T>(), 0, 0))));
     for (std::size_t i = 0; i < o.size(); ++i) {
-        EXPECT_LE(angle(reduce(o[i], o)), eps<T>(4)) << i;
-        EXPECT_LE(angle(reduce(o, -o[i])), eps<T>(4)) << i;
+        EXPECT_LE(angle(reduce(o[i], o)), tol<T>(4)) << i;
+        EXPECT_LE(angle(reduce(o, -o[i])), tol<T>(4)) << i;
     }
 }
 
@@ -266,8 +266,8 @@ TYPED_TEST(EdgeMrp, mrp_of_a_half_turn_is_its_canonical_axis_and_shadow_sets_com
     for (const T big : {T(1e30), max_v<T>()}) {
         const quat<T> q = from_mrp(vec3<T>{big, T(0), T(0)});
         EXPECT_FALSE(q.w < T(0));
-        EXPECT_LE(unit_error(q), eps<T>(2));
-        EXPECT_LE(angle(q), T(1e-20) + eps<T>(2));
+        EXPECT_LE(unit_error(q), tol<T>(2));
+        EXPECT_LE(angle(q), T(1e-20) + tol<T>(2));
     }
     // Denormal p: the exact small rotation (1, 2p).
     const quat<T> d = from_mrp(vec3<T>{denorm_v<T>(), T(0), T(0)});
@@ -284,10 +284,10 @@ TYPED_TEST(EdgeMrp, gibbs_of_a_half_turn_is_infinite_along_the_axis_and_from_gib
     EXPECT_LE(max_diff(from_gibbs(vec3<T>{inf, T(5), -inf}),
                        Q<T>(0, T(0.707106781186547524400844362104849039L), 0,
                             T(-0.707106781186547524400844362104849039L))),
-              eps<T>(1));
+              tol<T>(1));
     // Huge finite g: the half turn's neighbour, not NaN.
     const quat<T> h = from_gibbs(vec3<T>{max_v<T>(), T(0), T(0)});
-    EXPECT_LE(max_diff(h, Q<T>(0, 1, 0, 0)), eps<T>(1));
+    EXPECT_LE(max_diff(h, Q<T>(0, 1, 0, 0)), tol<T>(1));
 }
 
 TYPED_TEST(EdgeMrp, gibbs_of_the_identity_is_zero_and_of_zero_nan_or_infinity_is_nan) {
@@ -302,7 +302,7 @@ TYPED_TEST(EdgeMrp, gibbs_of_the_identity_is_zero_and_of_zero_nan_or_infinity_is
     EXPECT_TRUE(all_nan(from_gibbs(vec3<T>{nan_v<T>(), inf_v<T>(), 0})));
     // Denormal q: the Gibbs vector of its direction.
     const T d = denorm_v<T>();
-    EXPECT_LE(max_diff(to_gibbs(Q<T>(T(4) * d, T(2) * d, 0, 0)), vec3<T>{T(0.5), 0, 0}), eps<T>(1));
+    EXPECT_LE(max_diff(to_gibbs(Q<T>(T(4) * d, T(2) * d, 0, 0)), vec3<T>{T(0.5), 0, 0}), tol<T>(1));
 }
 
 } // namespace

@@ -51,8 +51,8 @@ TYPED_TEST(EdgeEuler, huge_angles_give_unit_quaternions_and_orthonormal_matrices
     using T = TypeParam;
     for (const euler_convention c : all_euler_conventions) {
         const euler_angles<T> e = E<T>(T(1e8), T(-3e7), max_v<T>());
-        EXPECT_LE(unit_error(to_quat(e, c)), eps<T>(2)) << name(c);
-        EXPECT_LE(orthonormality_error(to_matrix(e, c)), eps<T>(4)) << name(c);
+        EXPECT_LE(unit_error(to_quat(e, c)), tol<T>(2)) << name(c);
+        EXPECT_LE(orthonormality_error(to_matrix(e, c)), tol<T>(4)) << name(c);
     }
 }
 TYPED_TEST(EdgeEuler, to_euler_of_the_identity_is_exactly_zero_in_every_convention) {
@@ -98,7 +98,7 @@ TYPED_TEST(EdgeEuler,
     const euler_angles<T> f = to_euler<euler_convention::intrinsic_zyx>(m);
     EXPECT_EQ(f.second, half_pi<T>);
     EXPECT_TRUE(same_scalar(f.third, T(0)));
-    EXPECT_LE(std::fabs(f.first - pi<T> / T(6)), eps<T>(2));
+    EXPECT_LE(std::fabs(f.first - pi<T> / T(6)), tol<T>(2));
     // Proper Euler at the identity: middle angle 0 is the singular value.
     EXPECT_EQ(gimbal_lock_distance<euler_convention::intrinsic_zxz>(quat<T>::identity()), T(0));
 }
@@ -111,7 +111,7 @@ TYPED_TEST(EdgeEuler, near_gimbal_lock_the_angles_still_reproduce_the_rotation) 
             if (!is_tait_bryan(c) && e.second < T(0)) continue;
             const quat<T> q = to_quat(e, c);
             const quat<T> back = to_quat(to_euler(q, c), c);
-            EXPECT_LE(angle(q, back), eps<T>(8)) << name(c) << " " << away;
+            EXPECT_LE(angle(q, back), tol<T>(8)) << name(c) << " " << away;
         }
     }
 }
@@ -130,13 +130,13 @@ TYPED_TEST(EdgeEuler, to_euler_of_a_tiny_or_huge_quaternion_is_that_of_its_direc
     const T d = denorm_v<T>(), m = max_v<T>();
     for (const euler_convention c : all_euler_conventions) {
         const euler_angles<T> ref = to_euler(q, c);
-        EXPECT_LE(max_diff(to_euler(Q<T>(d, -2 * d, 3 * d, -4 * d), c), ref), eps<T>(64))
+        EXPECT_LE(max_diff(to_euler(Q<T>(d, -2 * d, 3 * d, -4 * d), c), ref), tol<T>(64))
             << name(c);
         EXPECT_LE(max_diff(to_euler(Q<T>(m, -m, m, -m), c),
                            to_euler(Q<T>(T(0.5), T(-0.5), T(0.5), T(-0.5)), c)),
-                  eps<T>(2))
+                  tol<T>(2))
             << name(c);
-        EXPECT_LE(max_diff(to_euler(T(1e3) * q, c), ref), eps<T>(2)) << name(c);
+        EXPECT_LE(max_diff(to_euler(T(1e3) * q, c), ref), tol<T>(2)) << name(c);
     }
 }
 TYPED_TEST(EdgeEuler, to_euler_of_a_singular_or_reflecting_matrix_fails_the_precondition_check) {
@@ -181,7 +181,7 @@ TYPED_TEST(EdgeEuler, nearest_euler_passes_nan_through_and_keeps_a_locked_triple
     const euler_angles<T> locked{T(1), half_pi<T>, T(0)};
     const euler_angles<T> n = nearest_euler<euler_convention::yaw_pitch_roll>(locked, prev);
     const quat<T> q0 = to_quat<euler_convention::yaw_pitch_roll>(locked);
-    EXPECT_LE(angle(q0, to_quat<euler_convention::yaw_pitch_roll>(n)), eps<T>(8));
+    EXPECT_LE(angle(q0, to_quat<euler_convention::yaw_pitch_roll>(n)), tol<T>(8));
     EXPECT_EQ(n.second, half_pi<T>);
 }
 TYPED_TEST(EdgeEuler, nearest_euler_toward_a_huge_previous_triple_cannot_keep_the_rotation) {

@@ -136,7 +136,7 @@ template <class T> struct sweep {
             check("rotation_x_degrees", n, i, rotation_x_degrees(x), true);
             check("rotation_y_degrees", n, i, rotation_y_degrees(x), true);
             check("rotation_z_degrees", n, i, rotation_z_degrees(x), true);
-            if (!n && !i) check_rotation("rotation_z", rotation_z(x), eps<T>(4));
+            if (!n && !i) check_rotation("rotation_z", rotation_z(x), tol<T>(4));
         }
     }
 
@@ -178,18 +178,18 @@ template <class T> struct sweep {
                 const bool valid =
                     !na && !ia && (gyro::detail::is_zero(a) || length_squared(v) > T(0));
                 if (valid && std::fabs(a) < T(1e6)) {
-                    check_unit("from_axis_angle", quat<T>::from_axis_angle(v, a), eps<T>(3));
-                    check_rotation("rotation(axis, angle)", rotation(v, a), eps<T>(6));
+                    check_unit("from_axis_angle", quat<T>::from_axis_angle(v, a), tol<T>(3));
+                    check_rotation("rotation(axis, angle)", rotation(v, a), tol<T>(6));
                 }
             }
             if (!n && !i && length(v) <= max_v<T>()) {
-                check_unit("from_rotation_vector", quat<T>::from_rotation_vector(v), eps<T>(3));
-                check_rotation("rotation(rotation_vector)", rotation(v), eps<T>(6));
+                check_unit("from_rotation_vector", quat<T>::from_rotation_vector(v), tol<T>(3));
+                check_rotation("rotation(rotation_vector)", rotation(v), tol<T>(6));
             }
             if (!n && !i && length_squared(v) > T(0) && std::isfinite(length(v))) {
-                check_unit("rotation_between", rotation_between(v, good), eps<T>(3));
+                check_unit("rotation_between", rotation_between(v, good), tol<T>(3));
                 check_unit("normalize(vec3)", quat<T>::from_scalar_vector(0, normalize(v)),
-                           eps<T>(2));
+                           tol<T>(2));
             }
         }
     }
@@ -245,8 +245,8 @@ template <class T> struct sweep {
                 check("rotate(q, in, out, n)", n, i, out[3], false);
             }
             if (!n && !i && norm_squared(q) > T(0) && std::isfinite(norm(q))) {
-                check_unit("normalize(quat)", normalize(q), eps<T>(2));
-                check_rotation("to_matrix(normalize(q))", to_matrix(normalize(q)), eps<T>(6));
+                check_unit("normalize(quat)", normalize(q), tol<T>(2));
+                check_rotation("to_matrix(normalize(q))", to_matrix(normalize(q)), tol<T>(6));
             }
         }
         for (const T t : s) { // hostile interpolation parameters
@@ -285,8 +285,8 @@ template <class T> struct sweep {
                 }
             }
             if (const auto r = try_nearest_rotation(m)) {
-                check_rotation("nearest_rotation", *r, eps<T>(8));
-                check_unit("to_quat(nearest_rotation)", to_quat(*r), eps<T>(2));
+                check_rotation("nearest_rotation", *r, tol<T>(8));
+                check_unit("to_quat(nearest_rotation)", to_quat(*r), tol<T>(2));
             }
             const mat2<T> m2 = mat2<T>::from_rows(m(0, 0), m(0, 1), m(1, 0), m(1, 1));
             check("to_complex", nan_in(m2), inf_in(m2), to_complex(m2), false);
@@ -325,7 +325,7 @@ template <class T> struct sweep {
                 check("to_matrix(euler)", n, i, to_matrix(e, c), true);
                 check("nearest_euler(e, previous)", n, i, nearest_euler(e, euler_angles<T>{}, c),
                       false);
-                if (!n && !i) check_unit("to_quat(euler)", q, eps<T>(3));
+                if (!n && !i) check_unit("to_quat(euler)", q, tol<T>(3));
             }
             check("nearest_euler(previous)", n, i,
                   nearest_euler(euler_angles<T>{T(1), T(0.5), T(-1)}, e,

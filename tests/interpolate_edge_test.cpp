@@ -39,8 +39,8 @@ TYPED_TEST(EdgeInterpolate, slerp_of_q_and_q_or_minus_q_stays_at_q) {
     using T = TypeParam;
     const quat<T> a = qa<T>();
     for (const T t : {T(0), T(0.25), T(0.5), T(1), T(2), T(-1)}) {
-        EXPECT_LE(max_diff(slerp(a, a, t), a), eps<T>(2)) << t;
-        EXPECT_LE(max_diff(slerp(a, -a, t), a), eps<T>(2)) << t; // −a is a: nothing to turn
+        EXPECT_LE(max_diff(slerp(a, a, t), a), tol<T>(2)) << t;
+        EXPECT_LE(max_diff(slerp(a, -a, t), a), tol<T>(2)) << t; // −a is a: nothing to turn
     }
 }
 TYPED_TEST(EdgeInterpolate, slerp_with_nan_in_either_end_or_in_t_is_all_nan) {
@@ -72,9 +72,9 @@ TYPED_TEST(EdgeInterpolate, slerp_outside_zero_to_one_extrapolates_along_the_gre
     using T = TypeParam;
     const quat<T> a = quat<T>::identity(), b = quat<T>::from_axis_angle(vec3<T>{0, 0, 1}, T(0.5));
     EXPECT_LE(max_diff(slerp(a, b, T(2)), quat<T>::from_axis_angle(vec3<T>{0, 0, 1}, T(1))),
-              eps<T>(4));
+              tol<T>(4));
     EXPECT_LE(max_diff(slerp(a, b, T(-1)), quat<T>::from_axis_angle(vec3<T>{0, 0, 1}, T(-0.5))),
-              eps<T>(4));
+              tol<T>(4));
 }
 
 // ---- complex slerp --------------------------------------------------------------------------------
@@ -85,7 +85,7 @@ TYPED_TEST(EdgeInterpolate,
     EXPECT_TRUE(same_bits(slerp(a, b, T(0)), a));
     EXPECT_TRUE(same_bits(slerp(a, b, T(1)), b));
     const complex<T> h = slerp(complex<T>{1, 0}, complex<T>{-1, 0}, T(0.5));
-    EXPECT_LE(max_diff(h, complex<T>{0, 1}), eps<T>(1)); // +π: through +i
+    EXPECT_LE(max_diff(h, complex<T>{0, 1}), tol<T>(1)); // +π: through +i
 }
 TYPED_TEST(EdgeInterpolate, complex_slerp_of_nan_is_nan_even_at_t_one) {
     using T = TypeParam;
@@ -140,8 +140,8 @@ TYPED_TEST(EdgeInterpolate, slerp_fast_outside_zero_to_one_fails_the_preconditio
 TYPED_TEST(EdgeInterpolate, squad_tangent_of_equal_keyframes_is_the_keyframe_and_nan_gives_nan) {
     using T = TypeParam;
     const quat<T> a = qa<T>();
-    EXPECT_LE(max_diff(squad_tangent(a, a, a), a), eps<T>(2));
-    EXPECT_LE(max_diff(squad_tangent(-a, a, -a), a), eps<T>(2)); // neighbours' signs do not matter
+    EXPECT_LE(max_diff(squad_tangent(a, a, a), a), tol<T>(2));
+    EXPECT_LE(max_diff(squad_tangent(-a, a, -a), a), tol<T>(2)); // neighbours' signs do not matter
     EXPECT_TRUE(all_nan(squad_tangent(a, nanq<T>(), a)));
     EXPECT_TRUE(any_nan(squad_tangent(nanq<T>(), a, a)));
 }
@@ -149,9 +149,9 @@ TYPED_TEST(EdgeInterpolate, squad_at_t_zero_and_one_gives_the_keyframes_and_nan_
     using T = TypeParam;
     const quat<T> a = qa<T>(), b = qb<T>();
     const quat<T> s0 = squad_tangent(a, a, b), s1 = squad_tangent(a, b, b);
-    EXPECT_LE(max_diff(squad(a, b, s0, s1, T(0)), a), eps<T>(2));
-    EXPECT_LE(max_diff(squad(a, b, s0, s1, T(1)), b), eps<T>(2));
-    EXPECT_LE(max_diff(squad(a, -b, s0, -s1, T(1)), b), eps<T>(2)); // short way: q1 and s1 negated
+    EXPECT_LE(max_diff(squad(a, b, s0, s1, T(0)), a), tol<T>(2));
+    EXPECT_LE(max_diff(squad(a, b, s0, s1, T(1)), b), tol<T>(2));
+    EXPECT_LE(max_diff(squad(a, -b, s0, -s1, T(1)), b), tol<T>(2)); // short way: q1 and s1 negated
     EXPECT_TRUE(all_nan(squad(a, b, s0, s1, nan_v<T>())));
     EXPECT_TRUE(any_nan(squad(a, b, nanq<T>(), s1, T(0.5))));
 }
@@ -178,8 +178,8 @@ TYPED_TEST(EdgeInterpolate,
     using T = TypeParam;
     const quat<T> a = qa<T>(), b = qb<T>();
     // a·ā rounds to (1 ± ε, ~ε): the velocity is zero to a few ε, not exactly.
-    EXPECT_LE(length(angular_velocity_world(a, a, T(1))), eps<T>(4));
-    EXPECT_LE(length(angular_velocity_body(a, -a, T(1))), eps<T>(4));
+    EXPECT_LE(length(angular_velocity_world(a, a, T(1))), tol<T>(4));
+    EXPECT_LE(length(angular_velocity_body(a, -a, T(1))), tol<T>(4));
     EXPECT_TRUE(same_bits(angular_velocity_world(quat<T>::identity(), quat<T>::identity(), T(1)),
                           vec3<T>{}));
     EXPECT_FALSE(all_finite(angular_velocity_world(a, b, T(0))));

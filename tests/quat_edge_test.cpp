@@ -50,17 +50,17 @@ TYPED_TEST(EdgeQuat, from_axis_angle_of_a_denormal_or_huge_axis_turns_about_its_
     using T = TypeParam;
     const T d = denorm_v<T>(), m = max_v<T>();
     const quat<T> about_x = quat<T>::from_axis_angle(vec3<T>{1, 0, 0}, T(1));
-    EXPECT_LE(max_diff(quat<T>::from_axis_angle(vec3<T>{d, 0, 0}, T(1)), about_x), eps<T>(1));
-    EXPECT_LE(max_diff(quat<T>::from_axis_angle(vec3<T>{m, 0, 0}, T(1)), about_x), eps<T>(1));
+    EXPECT_LE(max_diff(quat<T>::from_axis_angle(vec3<T>{d, 0, 0}, T(1)), about_x), tol<T>(1));
+    EXPECT_LE(max_diff(quat<T>::from_axis_angle(vec3<T>{m, 0, 0}, T(1)), about_x), tol<T>(1));
     const quat<T> diagonal = quat<T>::from_axis_angle(vec3<T>{1, 1, 0}, T(1));
-    EXPECT_LE(max_diff(quat<T>::from_axis_angle(vec3<T>{d, d, 0}, T(1)), diagonal), eps<T>(2));
-    EXPECT_LE(max_diff(quat<T>::from_axis_angle(vec3<T>{m, m, 0}, T(1)), diagonal), eps<T>(2));
+    EXPECT_LE(max_diff(quat<T>::from_axis_angle(vec3<T>{d, d, 0}, T(1)), diagonal), tol<T>(2));
+    EXPECT_LE(max_diff(quat<T>::from_axis_angle(vec3<T>{m, m, 0}, T(1)), diagonal), tol<T>(2));
 }
 TYPED_TEST(EdgeQuat, from_axis_angle_beyond_pi_keeps_the_sign_of_the_half_angle_cosine) {
     using T = TypeParam;
     const quat<T> q = quat<T>::from_axis_angle(vec3<T>{0, 0, 1}, T(3) * half_pi<T>);
     EXPECT_LT(q.w, T(0)); // (cos 3π/4, sin 3π/4 ẑ): not canonicalized (to_quat(axis_angle) is)
-    EXPECT_LE(unit_error(quat<T>::from_axis_angle(vec3<T>{1, 2, 3}, T(1e8))), eps<T>(2));
+    EXPECT_LE(unit_error(quat<T>::from_axis_angle(vec3<T>{1, 2, 3}, T(1e8))), tol<T>(2));
 }
 TYPED_TEST(EdgeQuat, from_rotation_vector_of_zero_is_exactly_the_identity) {
     using T = TypeParam;
@@ -84,8 +84,8 @@ TYPED_TEST(EdgeQuat,
     using T = TypeParam;
     const T m = max_v<T>();
     EXPECT_TRUE(all_nan(quat<T>::from_rotation_vector(vec3<T>{m, m, 0}))); // ‖v‖ > max
-    EXPECT_LE(unit_error(quat<T>::from_rotation_vector(vec3<T>{m, 0, 0})), eps<T>(2));
-    EXPECT_LE(unit_error(quat<T>::from_rotation_vector(vec3<T>{T(1e8), T(-3), 0})), eps<T>(2));
+    EXPECT_LE(unit_error(quat<T>::from_rotation_vector(vec3<T>{m, 0, 0})), tol<T>(2));
+    EXPECT_LE(unit_error(quat<T>::from_rotation_vector(vec3<T>{T(1e8), T(-3), 0})), tol<T>(2));
 }
 
 // ---- norm, normalize, inverse ---------------------------------------------------------------------
@@ -162,7 +162,7 @@ TYPED_TEST(EdgeQuat, angle_of_q_and_minus_q_agree_and_of_a_non_unit_q_is_that_of
     const quat<T> q = quat<T>::from_axis_angle(vec3<T>{1, 2, 3}, T(2.5));
     EXPECT_TRUE(same_scalar(angle(q), angle(-q)));
     EXPECT_TRUE(same_scalar(angle(T(1e30) * q), angle(q)) ||
-                std::fabs(angle(T(1e30) * q) - angle(q)) <= eps<T>(2));
+                std::fabs(angle(T(1e30) * q) - angle(q)) <= tol<T>(2));
     const T d = denorm_v<T>();
     EXPECT_EQ(angle(Q<T>(d, d, 0, 0)), half_pi<T>);
 }
@@ -212,7 +212,7 @@ TYPED_TEST(EdgeQuat, log_of_nan_is_nan_of_infinity_is_infinite_and_of_denormals_
     EXPECT_TRUE(all_nan(log(Q<T>(1, nan_v<T>(), 0, 0))));
     EXPECT_EQ(log(Q<T>(inf_v<T>(), 0, 0, 0)).w, inf_v<T>());
     const quat<T> l = log(Q<T>(denorm_v<T>(), 0, 0, 0));
-    EXPECT_LE(std::fabs(l.w - std::log(denorm_v<T>())), eps<T>(2) * std::fabs(l.w));
+    EXPECT_LE(std::fabs(l.w - std::log(denorm_v<T>())), tol<T>(2) * std::fabs(l.w));
     EXPECT_TRUE(same_bits(l.vec(), vec3<T>{}));
 }
 TYPED_TEST(EdgeQuat, pow_zero_is_exactly_the_identity_for_every_non_nan_q) {
@@ -227,7 +227,7 @@ TYPED_TEST(EdgeQuat, pow_zero_is_exactly_the_identity_for_every_non_nan_q) {
 TYPED_TEST(EdgeQuat, pow_of_a_negative_real_turns_about_x_and_pow_of_zero_is_zero_or_infinite) {
     using T = TypeParam;
     const quat<T> r = pow(Q<T>(-1, 0, 0, 0), T(0.5)); // (cos π/2, sin π/2, 0, 0)
-    EXPECT_LE(std::fabs(r.w), eps<T>(1));
+    EXPECT_LE(std::fabs(r.w), tol<T>(1));
     EXPECT_EQ(r.x, T(1));
     EXPECT_TRUE(same_bits(r.vec(), vec3<T>{1, 0, 0}));
     EXPECT_TRUE(same_bits(pow(Q<T>(0, 0, 0, 0), T(2)), Q<T>(0, 0, 0, 0)));
@@ -259,21 +259,21 @@ TYPED_TEST(EdgeQuat, to_rotation_vector_of_q_and_minus_q_agree_and_half_turns_ar
     for (const T w : {T(0), -T(0)}) {
         const vec3<T> v = to_rotation_vector(Q<T>(w, -s, s, 0));
         EXPECT_GT(v.x, T(0)) << w;
-        EXPECT_LE(max_diff(v, vec3<T>{pi<T> * s, -(pi<T> * s), 0}), eps<T>(2)) << w;
+        EXPECT_LE(max_diff(v, vec3<T>{pi<T> * s, -(pi<T> * s), 0}), tol<T>(2)) << w;
         EXPECT_EQ(to_rotation_vector(Q<T>(w, 0, -1, 0)), (vec3<T>{0, pi<T>, 0}));
     }
     // w = −1e-20: the same rotation as w = +1e-20 about the opposite axis; angle π − 2e-20 ≈ π.
     const vec3<T> n = to_rotation_vector(Q<T>(T(-1e-20), 1, 0, 0));
     EXPECT_LT(n.x, T(0));
-    EXPECT_LE(std::fabs(n.x + pi<T>), eps<T>(4));
+    EXPECT_LE(std::fabs(n.x + pi<T>), tol<T>(4));
 }
 TYPED_TEST(EdgeQuat,
            to_rotation_vector_of_denormal_and_huge_quaternions_is_that_of_their_direction) {
     using T = TypeParam;
     const T d = denorm_v<T>(), m = max_v<T>();
     const vec3<T> quarter{half_pi<T>, 0, 0}; // (1, 1, 0, 0)/√2: a quarter turn about x
-    EXPECT_LE(max_diff(to_rotation_vector(Q<T>(d, d, 0, 0)), quarter), eps<T>(2));
-    EXPECT_LE(max_diff(to_rotation_vector(Q<T>(m, m, 0, 0)), quarter), eps<T>(2));
+    EXPECT_LE(max_diff(to_rotation_vector(Q<T>(d, d, 0, 0)), quarter), tol<T>(2));
+    EXPECT_LE(max_diff(to_rotation_vector(Q<T>(m, m, 0, 0)), quarter), tol<T>(2));
 }
 
 // ---- quaternion ↔ matrix --------------------------------------------------------------------------
@@ -321,9 +321,9 @@ TYPED_TEST(EdgeQuat, to_quat_of_a_scaled_rotation_is_unit_but_not_its_rotation_u
     // a unit quaternion that is not R's. nearest_rotation() first gives R's to a few ε.
     const quat<T> q = normalize(Q<T>(1, -2, 3, 4));
     const quat<T> raw = to_quat(T(3) * to_matrix(q));
-    EXPECT_LE(unit_error(raw), eps<T>(2));
+    EXPECT_LE(unit_error(raw), tol<T>(2));
     EXPECT_GT(angle(raw, q), T(0.01));
-    EXPECT_LE(max_diff(to_quat(nearest_rotation(T(3) * to_matrix(q))), q), eps<T>(8));
+    EXPECT_LE(max_diff(to_quat(nearest_rotation(T(3) * to_matrix(q))), q), tol<T>(8));
     EXPECT_TRUE(same_bits(to_quat(diag(T(2), T(2), T(2))), quat<T>::identity()));
     // 1 + trace overflows the working precision: NaN (float works in double, where it does not).
     if (!std::is_same_v<T, float>) {
@@ -334,7 +334,7 @@ TYPED_TEST(EdgeQuat, to_quat_of_a_scaled_rotation_is_unit_but_not_its_rotation_u
         m(0, 1) = static_cast<T>(1e200L);
         const quat<T> u = to_quat(m);
         EXPECT_TRUE(all_finite(u));
-        EXPECT_LE(unit_error(u), eps<T>(2));
+        EXPECT_LE(unit_error(u), tol<T>(2));
         EXPECT_FALSE(std::signbit(u.w));
     }
 }

@@ -95,7 +95,7 @@ TYPED_TEST(EdgeRigid, sclerp_with_zero_rotation_is_the_straight_line) {
         const rigid<T> s = sclerp(a, b, t);
         EXPECT_TRUE(is(s.rotation, quat<T>::identity()));
         EXPECT_LE(len(s.translation - (a.translation + t * (b.translation - a.translation))),
-                  eps<T>(8));
+                  tol<T>(8));
     }
 }
 TYPED_TEST(EdgeRigid, sclerp_and_log_of_a_relative_half_turn_are_finite) {
@@ -104,10 +104,10 @@ TYPED_TEST(EdgeRigid, sclerp_and_log_of_a_relative_half_turn_are_finite) {
     const rigid<T> b = rigid<T>::from_rotation_translation(Q<T>(0, 0, 0, 1), {T(2), T(0), T(0)});
     const rigid<T> m = sclerp(rigid<T>::identity(), b, T(0.5));
     EXPECT_TRUE(all_finite(m.rotation) && all_finite(m.translation));
-    EXPECT_LE(len(m.translation - vec3<T>{T(1), T(-1), T(0)}), eps<T>(8));
+    EXPECT_LE(len(m.translation - vec3<T>{T(1), T(-1), T(0)}), tol<T>(8));
     const twist<T> l = log(b);
     EXPECT_TRUE(all_finite(l.angular) && all_finite(l.linear));
-    EXPECT_LE(len(l.angular - vec3<T>{T(0), T(0), pi<T>}), eps<T>(4));
+    EXPECT_LE(len(l.angular - vec3<T>{T(0), T(0), pi<T>}), tol<T>(4));
 }
 TYPED_TEST(EdgeRigid, nan_in_any_member_gives_nan_and_same_rigid_false) {
     using T = TypeParam;
@@ -135,8 +135,8 @@ TYPED_TEST(EdgeRigid, non_unit_rotation_scales_points_by_the_squared_norm) {
     const vec3<T> p{T(1), T(0.5), T(-2)};
     const vec3<T> unit = transform_vector(r, p);
     r.rotation = T(2) * r.rotation; // bypasses from_rotation_translation's debug check
-    EXPECT_LE(len(transform_vector(r, p) - T(4) * unit), eps<T>(16));
-    EXPECT_LE(len(transform_point(r, p) - (T(4) * unit + r.translation)), eps<T>(32));
+    EXPECT_LE(len(transform_vector(r, p) - T(4) * unit), tol<T>(16));
+    EXPECT_LE(len(transform_point(r, p) - (T(4) * unit + r.translation)), tol<T>(32));
 }
 TYPED_TEST(EdgeRigid, to_rigid_of_a_projective_matrix_is_nan_and_try_to_rigid_refuses_it) {
     using T = TypeParam;
@@ -160,7 +160,7 @@ TYPED_TEST(EdgeRigid,
     // for a uniform scale: Shepperd's 1 + trace does not scale), the translation column as it is.
     for (const mat4<T>& m : {scaled, sheared}) {
         const rigid<T> s = to_rigid(m);
-        EXPECT_LE(std::fabs(norm(s.rotation) - T(1)), eps<T>(4));
+        EXPECT_LE(std::fabs(norm(s.rotation) - T(1)), tol<T>(4));
         EXPECT_FALSE(s.rotation.w < T(0));
         EXPECT_TRUE(is(s.translation, r.translation));
     }
@@ -200,7 +200,7 @@ TYPED_TEST(EdgeDualQuat, to_screw_of_a_half_turn_has_the_canonical_axis) {
     EXPECT_TRUE(is(s.angle, pi<T>));
     EXPECT_TRUE(is(s.axis, vec3<T>{T(0), T(1), T(0)}));
     EXPECT_TRUE(is(s.pitch, T(-3)));
-    EXPECT_LE(len(s.point - vec3<T>{T(1), T(0), T(0)}), eps<T>(4));
+    EXPECT_LE(len(s.point - vec3<T>{T(1), T(0), T(0)}), tol<T>(4));
 }
 TYPED_TEST(EdgeDualQuat, from_screw_at_angle_zero_is_the_pure_translation) {
     using T = TypeParam;
@@ -211,7 +211,7 @@ TYPED_TEST(EdgeDualQuat, from_screw_at_angle_zero_is_the_pure_translation) {
     s.point = {T(7), T(-1), T(2)}; // plays no part
     const rigid<T> r = to_rigid(from_screw(s));
     EXPECT_TRUE(is(r.rotation, quat<T>::identity()));
-    EXPECT_LE(len(r.translation - vec3<T>{T(0), T(6), T(8)}), eps<T>(16));
+    EXPECT_LE(len(r.translation - vec3<T>{T(0), T(6), T(8)}), tol<T>(16));
 }
 TYPED_TEST(EdgeDualQuat, normalize_of_a_zero_or_non_finite_real_part_is_nan) {
     using T = TypeParam;
@@ -234,16 +234,16 @@ TYPED_TEST(EdgeDualQuat, blend_of_nothing_is_nan_and_of_q_and_minus_q_is_q) {
     const dual_quat<T> pair[2] = {d, -d};
     const T w[2] = {T(0.5), T(0.5)};
     const dual_quat<T> b = blend(pair, w, 2);
-    EXPECT_LE(norm(b.real - d.real), eps<T>(4));
-    EXPECT_LE(norm(b.dual - d.dual), eps<T>(16));
+    EXPECT_LE(norm(b.real - d.real), tol<T>(4));
+    EXPECT_LE(norm(b.dual - d.dual), tol<T>(16));
 }
 TYPED_TEST(EdgeDualQuat,
            to_rigid_of_a_scaled_dual_quaternion_scales_the_translation_by_the_square) {
     using T = TypeParam;
     const rigid<T> r = pose<T>();
     const rigid<T> s = to_rigid(T(2) * from_rigid(r));
-    EXPECT_LE(len(s.translation - T(4) * r.translation), eps<T>(64));
-    EXPECT_TRUE(same_rigid(to_rigid(normalize(T(2) * from_rigid(r))), r, eps<T>(16)));
+    EXPECT_LE(len(s.translation - T(4) * r.translation), tol<T>(64));
+    EXPECT_TRUE(same_rigid(to_rigid(normalize(T(2) * from_rigid(r))), r, tol<T>(16)));
 }
 TYPED_TEST(EdgeDualQuat, nan_in_gives_nan_out) {
     using T = TypeParam;
@@ -285,7 +285,7 @@ TYPED_TEST(EdgeSE3, log_of_a_half_turn_is_finite_and_canonical) {
     EXPECT_EQ(a.linear, b.linear);
     EXPECT_TRUE(all_finite(a.linear));
     EXPECT_TRUE(
-        same_rigid(exp(a), rigid<T>::from_rotation_translation(Q<T>(0, 1, 0, 0), t), eps<T>(16)));
+        same_rigid(exp(a), rigid<T>::from_rotation_translation(Q<T>(0, 1, 0, 0), t), tol<T>(16)));
 }
 TYPED_TEST(EdgeSE3, nan_in_gives_nan_out) {
     using T = TypeParam;

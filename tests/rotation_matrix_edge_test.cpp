@@ -40,8 +40,8 @@ TYPED_TEST(EdgeRotationMatrix,
 }
 TYPED_TEST(EdgeRotationMatrix, elementary_rotations_of_huge_angles_are_orthonormal) {
     using T = TypeParam;
-    EXPECT_LE(orthonormality_error(rotation_x(T(1e8))), eps<T>(3));
-    EXPECT_LE(orthonormality_error(rotation_z(max_v<T>())), eps<T>(3));
+    EXPECT_LE(orthonormality_error(rotation_x(T(1e8))), tol<T>(3));
+    EXPECT_LE(orthonormality_error(rotation_z(max_v<T>())), tol<T>(3));
     EXPECT_EQ(rotation_y(T(0)), mat3<T>::identity()); // == (the −sin entry is −0)
 }
 TYPED_TEST(EdgeRotationMatrix,
@@ -72,8 +72,8 @@ TYPED_TEST(EdgeRotationMatrix,
     using T = TypeParam;
     const T d = denorm_v<T>(), m = max_v<T>();
     const mat3<T> ref = rotation(vec3<T>{1, 1, 0}, T(2));
-    EXPECT_LE(max_diff(rotation(vec3<T>{d, d, 0}, T(2)), ref), eps<T>(2));
-    EXPECT_LE(max_diff(rotation(vec3<T>{m, m, 0}, T(2)), ref), eps<T>(2));
+    EXPECT_LE(max_diff(rotation(vec3<T>{d, d, 0}, T(2)), ref), tol<T>(2));
+    EXPECT_LE(max_diff(rotation(vec3<T>{m, m, 0}, T(2)), ref), tol<T>(2));
 }
 TYPED_TEST(EdgeRotationMatrix, rotation_vector_matrix_of_zero_is_exactly_the_identity) {
     using T = TypeParam;
@@ -96,7 +96,7 @@ TYPED_TEST(EdgeRotationMatrix,
     EXPECT_TRUE(all_nan(rotation(vec3<T>{nan_v<T>(), 0, 0})));
     EXPECT_TRUE(all_nan(rotation(vec3<T>{0, inf_v<T>(), 0})));
     EXPECT_TRUE(all_nan(rotation(vec3<T>{max_v<T>(), max_v<T>(), 0}))); // ‖v‖ > max: no angle
-    EXPECT_LE(orthonormality_error(rotation(vec3<T>{max_v<T>(), 0, 0})), eps<T>(4));
+    EXPECT_LE(orthonormality_error(rotation(vec3<T>{max_v<T>(), 0, 0})), tol<T>(4));
 }
 TYPED_TEST(EdgeRotationMatrix,
            degree_rotations_are_exact_at_multiples_of_90_and_nan_for_nan_or_infinity) {
@@ -178,7 +178,7 @@ TYPED_TEST(EdgeRotationMatrix,
     using T = TypeParam;
     const mat3<T> r = quarter_z(T(1));
     for (const T s : {T(2), T(1e-30), denorm_v<T>(), min_v<T>(), T(1e30), max_v<T>() / T(2)}) {
-        EXPECT_LE(max_diff(nearest_rotation(quarter_z(s)), r), eps<T>(2)) << s;
+        EXPECT_LE(max_diff(nearest_rotation(quarter_z(s)), r), tol<T>(2)) << s;
         ASSERT_TRUE(try_nearest_rotation(quarter_z(s)).has_value()) << s;
     }
 }

@@ -68,14 +68,14 @@ TYPED_TEST(EdgeVec, normalize_of_denormal_and_huge_vectors_is_unit) {
     EXPECT_TRUE(same_bits(normalize(vec3<T>{d, 0, 0}), vec3<T>{1, 0, 0}));
     EXPECT_TRUE(same_bits(normalize(vec2<T>{0, -d}), vec2<T>{0, -1}));
     const vec3<T> u = normalize(vec3<T>{3 * d, 4 * d, 0});
-    EXPECT_LE(max_diff(u, vec3<T>{T(3) / T(5), T(4) / T(5), 0}), eps<T>(1));
+    EXPECT_LE(max_diff(u, vec3<T>{T(3) / T(5), T(4) / T(5), 0}), tol<T>(1));
     // Components as large as max: ‖v‖ overflows, the direction does not.
     const T m = max_v<T>();
     const vec3<T> h = normalize(vec3<T>{m, m, -m});
     const T third = T(1) / std::sqrt(T(3));
-    EXPECT_LE(max_diff(h, vec3<T>{third, third, -third}), eps<T>(1));
+    EXPECT_LE(max_diff(h, vec3<T>{third, third, -third}), tol<T>(1));
     const T half = std::sqrt(T(0.5));
-    EXPECT_LE(max_diff(normalize(vec2<T>{m, m}), vec2<T>{half, half}), eps<T>(1));
+    EXPECT_LE(max_diff(normalize(vec2<T>{m, m}), vec2<T>{half, half}), tol<T>(1));
 }
 TYPED_TEST(EdgeVec, try_normalize_refuses_zero_nan_and_infinity_and_accepts_denormal_and_huge) {
     using T = TypeParam;
@@ -112,8 +112,8 @@ TYPED_TEST(EdgeVec, angle_between_a_huge_and_a_denormal_vector_is_accurate) {
     using T = TypeParam;
     const T d = denorm_v<T>();
     const T got = angle(vec3<T>{max_v<T>(), 0, 0}, vec3<T>{d, d, 0});
-    EXPECT_LE(std::fabs(got - pi<T> / T(4)), eps<T>(2));
-    EXPECT_LE(std::fabs(angle(vec2<T>{0, max_v<T>()}, vec2<T>{d, 0}) - pi<T> / T(2)), eps<T>(2));
+    EXPECT_LE(std::fabs(got - pi<T> / T(4)), tol<T>(2));
+    EXPECT_LE(std::fabs(angle(vec2<T>{0, max_v<T>()}, vec2<T>{d, 0}) - pi<T> / T(2)), tol<T>(2));
 }
 TYPED_TEST(EdgeVec, component_index_outside_the_range_reads_the_last_component) {
     using T = TypeParam;

@@ -6,13 +6,15 @@
 //
 // docs/edge_cases.md lists every documented answer and the test that checks it.
 //
-// Includes: gyro/gyro.hpp, gyro/interpolate.hpp, support/compare.hpp, support/nan_max.hpp, <array>,
+// Includes: gyro/gyro.hpp, gyro/interpolate.hpp, support/compare.hpp, support/nan_max.hpp,
+// support/tol.hpp, <array>,
 // <cmath>, <limits>, <optional>, <vector>.
 #pragma once
 
 #include <gyro/gyro.hpp>
 #include "support/compare.hpp"
 #include "support/nan_max.hpp"
+#include "support/tol.hpp"
 #include <gyro/interpolate.hpp>
 
 #include <array>
@@ -50,8 +52,7 @@ template <class T> inline bool is_identity_exactly(const gyro::mat3<T>& m) {
 }
 /// Largest |a_i − b_i| over the components, as a T (NaN if any component is NaN): max_abs_diff.
 template <class X> auto max_diff(const X& a, const X& b) { return max_abs_diff(a, b); }
-/// k machine epsilons.
-template <class T> T eps(double k) { return static_cast<T>(k) * lim<T>::epsilon(); }
+using gyro_test::tol; // k machine epsilons (support/tol.hpp)
 
 template <class T> gyro::quat<T> Q(T w, T x, T y, T z) {
     return gyro::quat<T>::from_wxyz(w, x, y, z);

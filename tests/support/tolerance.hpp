@@ -1,17 +1,18 @@
 // tests/support/tolerance.hpp — tolerances in units of ε, the docs/targets.md targets, and the GoogleTest
 // helper that prints an accuracy summary and asserts it against a target.
 //
-// - tol<T>(k) = k·ε_T, the only way a gyro test writes a tolerance (never a bare 1e-3).
+// - tol<T>(k) = k·ε_T (support/tol.hpp), the only way a gyro test writes a tolerance.
 // - targets<T>: the docs/targets.md table (float column for float, double column for double and long
 //   double), so every test asserts the same agreed numbers.
 // - GYRO_EXPECT_NEAR(a, b, tol): EXPECT_NEAR that keeps long double.
 // - expect_within(stats, bound): prints stats.summary() and EXPECTs that no error was NaN and the
 //   worst is ≤ bound.
 //
-// Includes: support/reference.hpp, <gtest/gtest.h>.
+// Includes: support/reference.hpp, support/tol.hpp, <gtest/gtest.h>.
 #pragma once
 
 #include "support/reference.hpp"
+#include "support/tol.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,11 +21,6 @@
 #include <type_traits>
 
 namespace gyro_test {
-
-/// k machine epsilons of T.
-template <class T> constexpr T tol(double k) noexcept {
-    return static_cast<T>(k) * gyro::epsilon<T>();
-}
 
 /// The docs/targets.md targets, in ε (or ulp where the name says so).
 template <class T> struct targets {
