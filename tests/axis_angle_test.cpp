@@ -72,7 +72,7 @@ TYPED_TEST(AxisAngle, default_value_is_the_identity_about_x) {
 }
 
 // ---- to_quat(axis_angle) ---------------------------------------------------------------------------
-TYPED_TEST(AxisAngle, to_quat_is_canonical_and_within_1p5eps_per_component) {
+TYPED_TEST(AxisAngle, to_quat_is_canonical_and_within_target_per_component) {
     using T = TypeParam;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision above long double";
     auto st = make_stats<T>("to_quat(axis_angle) components");
@@ -154,7 +154,7 @@ TYPED_TEST(AxisAngle, to_matrix_is_the_rodrigues_matrix) {
 }
 
 // ---- to_axis_angle(quat) ---------------------------------------------------------------------------
-TYPED_TEST(AxisAngle, to_axis_angle_of_a_quaternion_is_canonical_and_within_4ulp) {
+TYPED_TEST(AxisAngle, to_axis_angle_of_a_quaternion_is_canonical_and_within_target) {
     using T = TypeParam;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision above long double";
     auto vec = make_stats<T>("to_axis_angle(q) as axis*angle", "ulp");
@@ -233,7 +233,7 @@ TYPED_TEST(AxisAngle, to_axis_angle_of_zero_nan_or_infinity_is_nan) {
 }
 
 // ---- to_axis_angle(matrix) ---------------------------------------------------------------------------
-TYPED_TEST(AxisAngle, to_axis_angle_of_a_matrix_is_within_4ulp_of_the_exact_log) {
+TYPED_TEST(AxisAngle, to_axis_angle_of_a_matrix_is_within_target_of_the_exact_log) {
     using T = TypeParam;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision above long double";
     auto st = make_stats<T>("to_axis_angle(m) as axis*angle", "ulp");
@@ -285,7 +285,7 @@ TYPED_TEST(AxisAngle, to_axis_angle_of_a_nan_matrix_is_nan) {
 }
 
 // ---- round trips -------------------------------------------------------------------------------------
-TYPED_TEST(AxisAngle, quaternion_to_axis_angle_and_back_is_within_4eps) {
+TYPED_TEST(AxisAngle, quaternion_to_axis_angle_and_back_is_within_target) {
     using T = TypeParam;
     auto st = make_stats<T>("q -> axis_angle -> q (rotation distance)");
     for (const auto& q : test_quats<T>(unit_cases, 112)) {
@@ -298,7 +298,7 @@ TYPED_TEST(AxisAngle, quaternion_to_axis_angle_and_back_is_within_4eps) {
     EXPECT_EQ(to_quat(to_axis_angle(quat<T>::identity())), quat<T>::identity());
 }
 
-TYPED_TEST(AxisAngle, matrix_to_axis_angle_and_back_is_within_4eps) {
+TYPED_TEST(AxisAngle, matrix_to_axis_angle_and_back_is_within_target) {
     using T = TypeParam;
     auto st = make_stats<T>("m -> axis_angle -> m (entries)");
     std::vector<mat3<T>> ms = random_rotation_matrices<T>(unit_cases, 113);
@@ -328,7 +328,7 @@ template <class T> std::vector<vec3<T>> principal_rotation_vectors(std::uint64_t
     return vs;
 }
 
-TYPED_TEST(RotationVector, exp_is_within_4ulp_for_norms_from_denormal_to_pi) {
+TYPED_TEST(RotationVector, exp_is_within_target_for_norms_from_denormal_to_pi) {
     using T = TypeParam;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision above long double";
     auto vecp = make_stats<T>("from_rotation_vector vector part", "ulp");
@@ -371,7 +371,7 @@ TYPED_TEST(RotationVector, exp_wraps_round_at_2pi_4pi_and_1e8) {
         EXPECT_LE(angle(quat<T>::from_rotation_vector({0, t, 0})), T(8) * epsilon<T>());
 }
 
-TYPED_TEST(RotationVector, log_is_within_4ulp_and_canonical) {
+TYPED_TEST(RotationVector, log_is_within_target_and_canonical) {
     using T = TypeParam;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision above long double";
     auto st = make_stats<T>("to_rotation_vector(q)", "ulp");

@@ -161,7 +161,7 @@ TYPED_TEST(batch_typed, rotate_aos_agrees_with_the_scalar_reference_for_every_le
     expect_within(st, agreement<T>);
 }
 
-TYPED_TEST(batch_typed, rotate_aos_is_within_3eps_of_the_exact_rotation) {
+TYPED_TEST(batch_typed, rotate_aos_is_within_target_of_the_exact_rotation) {
     using T = TypeParam;
     if (!have_reference<T>) GTEST_SKIP() << "no wider reference type";
     std::vector<quat<T>> qs = random_unit_quats<T>(100, 21);
@@ -276,7 +276,7 @@ template <class T> struct soa {
     vec3<T> operator[](std::size_t i) const { return {x[i], y[i], z[i]}; }
 };
 
-TYPED_TEST(batch_typed, rotate_soa_agrees_with_the_scalar_reference_and_is_within_3eps) {
+TYPED_TEST(batch_typed, rotate_soa_agrees_with_the_scalar_reference_and_is_within_target) {
     using T = TypeParam;
     const auto qs = random_unit_quats<T>(8, 41);
     auto st = make_stats<T>("batch rotate SoA vs detail::rotate_scalar, /‖v‖");

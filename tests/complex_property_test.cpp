@@ -20,7 +20,7 @@ TYPED_TEST_SUITE(complex_accuracy, scalar_types, );
 
 constexpr std::size_t base_cases = 100000;
 
-TYPED_TEST(complex_accuracy, abs_and_arg_are_within_2ulp) {
+TYPED_TEST(complex_accuracy, abs_and_arg_are_within_target) {
     if (!have_reference<TypeParam>) GTEST_SKIP() << "no reference precision above long double";
     complex_checks::abs_and_arg_are_within_2ulp<TypeParam>(property_cases(base_cases));
 }
@@ -33,7 +33,7 @@ TYPED_TEST(complex_accuracy, exp_log_and_pow_are_within_their_bounds) {
     if (!have_reference<TypeParam>) GTEST_SKIP() << "no reference precision above long double";
     complex_checks::exp_log_and_pow_are_within_their_bounds<TypeParam>(property_cases(base_cases));
 }
-TYPED_TEST(complex_accuracy, normalize_is_unit_to_2eps_at_every_scale) {
+TYPED_TEST(complex_accuracy, normalize_is_unit_to_target_at_every_scale) {
     if (!have_reference<TypeParam>) GTEST_SKIP() << "no reference precision above long double";
     complex_checks::normalize_is_unit_to_2eps_at_every_scale<TypeParam>(property_cases(base_cases));
 }

@@ -229,7 +229,7 @@ template <class T> constexpr rotations<T> build(vec3<T> axis, T a, vec3<T> v) no
     return r;
 }
 
-TYPED_TEST(ConstexprMath, rotations_built_at_compile_time_match_run_time_to_4eps) {
+TYPED_TEST(ConstexprMath, rotations_built_at_compile_time_match_run_time_to_target) {
     using T = TypeParam;
     constexpr vec3<T> axis{T(1), T(-2), T(0.5)};
     constexpr vec3<T> v{T(0.3), T(-1.1), T(2.2)};

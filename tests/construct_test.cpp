@@ -92,7 +92,7 @@ template <class T> std::vector<std::pair<vec3<T>, vec3<T>>> vector_pairs(std::si
     return out;
 }
 
-TYPED_TEST(Construct, rotation_between_is_within_2eps_float_3eps_double_at_every_angle) {
+TYPED_TEST(Construct, rotation_between_is_within_target_at_every_angle) {
     using T = TypeParam;
     using R = ref_t<T>;
     if (!have_reference<T>) GTEST_SKIP();

@@ -54,7 +54,7 @@ template <class R> R ref_angle(rquat<R> a, rquat<R> b) {
 }
 
 // ---- slerp: accuracy -------------------------------------------------------------------------------
-TYPED_TEST(Interpolate, slerp_keeps_the_norm_to_2eps_and_the_angle_to_3eps) {
+TYPED_TEST(Interpolate, slerp_keeps_the_norm_and_the_angle_within_target) {
     using T = TypeParam;
     using R = ref_t<T>;
     if (!have_reference<T>) GTEST_SKIP() << "no wider reference for long double";
@@ -509,7 +509,7 @@ TYPED_TEST(Interpolate, integration_of_a_constant_angular_velocity_is_exact) {
 
 // The integrators renormalize each step: without it ‖q‖ drifted linearly (≈0.2ε per step, 0.017
 // after 10⁶ float steps); with it ‖q‖ stays within 2ε of 1 however many steps.
-TYPED_TEST(Interpolate, integrate_world_and_body_keep_the_norm_within_2eps_over_1e5_steps) {
+TYPED_TEST(Interpolate, integrate_world_and_body_keep_the_norm_within_target_over_1e5_steps) {
     using T = TypeParam;
     const vec3<T> w{T(0.9), T(-1.7), T(0.4)};
     const T dt = T(0.01);

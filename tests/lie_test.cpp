@@ -248,7 +248,7 @@ TYPED_TEST(Lie, right_jacobian_is_left_jacobian_of_minus_phi_and_its_transpose_b
 }
 
 // Measured relative to the size of J⁻¹ (which grows beyond π): the product's rounding scales with it.
-TYPED_TEST(Lie, jacobian_times_its_inverse_is_the_identity_to_4eps) {
+TYPED_TEST(Lie, jacobian_times_its_inverse_is_the_identity_to_target) {
     using T = TypeParam;
     auto left = make_stats<T>("J_l·J_l⁻¹ − I"), right = make_stats<T>("J_r⁻¹·J_r − I");
     for (const vec3<T>& v : angle_samples<T>(false)) {
@@ -262,7 +262,7 @@ TYPED_TEST(Lie, jacobian_times_its_inverse_is_the_identity_to_4eps) {
     expect_within(right, 4);
 }
 
-TYPED_TEST(Lie, left_jacobian_is_the_rotation_times_the_right_jacobian_to_6eps) {
+TYPED_TEST(Lie, left_jacobian_is_the_rotation_times_the_right_jacobian_to_target) {
     using T = TypeParam;
     auto s = make_stats<T>("J_l − R·J_r");
     for (const vec3<T>& v : angle_samples<T>(true)) {
@@ -273,7 +273,7 @@ TYPED_TEST(Lie, left_jacobian_is_the_rotation_times_the_right_jacobian_to_6eps) 
 }
 
 // ---- accuracy against the reference ----------------------------------------------------------------
-TYPED_TEST(Lie, jacobians_match_the_closed_forms_at_every_angle_to_3eps) {
+TYPED_TEST(Lie, jacobians_match_the_closed_forms_at_every_angle_to_target) {
     using T = TypeParam;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision beyond long double here";
     auto j = make_stats<T>("left_jacobian vs closed form"),
@@ -290,7 +290,7 @@ TYPED_TEST(Lie, jacobians_match_the_closed_forms_at_every_angle_to_3eps) {
     expect_within(ji, 3);
 }
 
-TYPED_TEST(Lie, jacobians_match_finite_differences_of_exp_to_3eps) {
+TYPED_TEST(Lie, jacobians_match_finite_differences_of_exp_to_target) {
     using T = TypeParam;
     using R = ref_t<T>;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision beyond long double here";
@@ -308,7 +308,7 @@ TYPED_TEST(Lie, jacobians_match_finite_differences_of_exp_to_3eps) {
     expect_within(r, fd_bound<T>());
 }
 
-TYPED_TEST(Lie, jacobian_inverses_match_finite_differences_of_log_below_pi_to_3eps) {
+TYPED_TEST(Lie, jacobian_inverses_match_finite_differences_of_log_below_pi_to_target) {
     using T = TypeParam;
     using R = ref_t<T>;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision beyond long double here";

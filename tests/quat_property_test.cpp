@@ -27,11 +27,11 @@ TYPED_TEST_SUITE(quat_accuracy, scalar_types, );
 
 constexpr std::size_t base_cases = 100000;
 
-TYPED_TEST(quat_accuracy, rotate_is_within_3eps_times_length_of_q_v_qbar) {
+TYPED_TEST(quat_accuracy, rotate_is_within_target_times_length_of_q_v_qbar) {
     quat_checks::rotate_is_within_3eps_times_length_of_q_v_qbar<TypeParam>(
         property_cases(base_cases));
 }
-TYPED_TEST(quat_accuracy, to_matrix_entries_are_within_2eps) {
+TYPED_TEST(quat_accuracy, to_matrix_entries_are_within_target) {
     quat_checks::to_matrix_entries_are_within_2eps<TypeParam>(property_cases(base_cases));
 }
 TYPED_TEST(quat_accuracy, to_matrix_is_orthonormal_to_target) {
@@ -45,39 +45,39 @@ TYPED_TEST(quat_accuracy, quat_to_matrix_to_quat_round_trip_is_within_target) {
     quat_checks::quat_to_matrix_to_quat_round_trip_is_within_target<TypeParam>(
         property_cases(base_cases));
 }
-TYPED_TEST(quat_accuracy, from_rotation_vector_is_within_4ulp_relative) {
+TYPED_TEST(quat_accuracy, from_rotation_vector_is_within_target_relative) {
     quat_checks::from_rotation_vector_is_within_4ulp_relative<TypeParam>(
         property_cases(base_cases));
 }
-TYPED_TEST(quat_accuracy, to_rotation_vector_is_within_4ulp_relative) {
+TYPED_TEST(quat_accuracy, to_rotation_vector_is_within_target_relative) {
     quat_checks::to_rotation_vector_is_within_4ulp_relative<TypeParam>(property_cases(base_cases));
 }
-TYPED_TEST(quat_accuracy, exp_of_pure_quaternions_and_log_of_unit_quaternions_are_within_4ulp) {
+TYPED_TEST(quat_accuracy, exp_of_pure_quaternions_and_log_of_unit_quaternions_are_within_target) {
     quat_checks::exp_of_pure_quaternions_and_log_of_unit_quaternions_are_within_4ulp<TypeParam>(
         property_cases(base_cases));
 }
 TYPED_TEST(quat_accuracy, exp_of_log_gives_back_q) {
     quat_checks::exp_of_log_gives_back_q<TypeParam>(property_cases(base_cases));
 }
-TYPED_TEST(quat_accuracy, pow_of_unit_quaternions_is_within_4eps_times_max_1_t) {
+TYPED_TEST(quat_accuracy, pow_of_unit_quaternions_is_within_target_times_max_1_t) {
     quat_checks::pow_of_unit_quaternions_is_within_4eps_times_max_1_t<TypeParam>(
         property_cases(base_cases));
 }
-TYPED_TEST(quat_accuracy, angle_of_q_is_within_3ulp) {
+TYPED_TEST(quat_accuracy, angle_of_q_is_within_target) {
     quat_checks::angle_of_q_is_within_3ulp<TypeParam>(property_cases(base_cases));
 }
-TYPED_TEST(quat_accuracy, angle_between_rotations_is_within_3ulp) {
+TYPED_TEST(quat_accuracy, angle_between_rotations_is_within_target) {
     quat_checks::angle_between_rotations_is_within_3ulp<TypeParam>(property_cases(base_cases));
 }
-TYPED_TEST(quat_accuracy, normalize_gives_norm_within_2eps_of_1_at_every_scale) {
+TYPED_TEST(quat_accuracy, normalize_gives_norm_within_target_of_1_at_every_scale) {
     quat_checks::normalize_gives_norm_within_2eps_of_1_at_every_scale<TypeParam>(
         property_cases(base_cases));
 }
-TYPED_TEST(quat_accuracy, inverse_is_within_3eps_relative_at_every_scale) {
+TYPED_TEST(quat_accuracy, inverse_is_within_target_relative_at_every_scale) {
     quat_checks::inverse_is_within_3eps_relative_at_every_scale<TypeParam>(
         property_cases(base_cases));
 }
-TYPED_TEST(quat_accuracy, product_is_within_2eps_of_the_exact_product_normwise) {
+TYPED_TEST(quat_accuracy, product_is_within_target_of_the_exact_product_normwise) {
     quat_checks::product_is_within_2eps_of_the_exact_product_normwise<TypeParam>(
         property_cases(base_cases));
 }

@@ -62,7 +62,7 @@ TYPED_TEST(RotationMatrix, rotation_z_of_a_quarter_turn_maps_x_to_y) {
     EXPECT_EQ((rotation_degrees(T(90)) * vec2<T>{1, 0}), (vec2<T>{0, 1}));
 }
 
-TYPED_TEST(RotationMatrix, elementary_rotations_have_cos_and_sin_within_1ulp) {
+TYPED_TEST(RotationMatrix, elementary_rotations_have_cos_and_sin_within_target) {
     using T = TypeParam;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision above long double";
     auto st = make_stats<T>("rotation_x/y/z entries", "ulp");
@@ -191,7 +191,7 @@ TYPED_TEST(RotationMatrix, degree_rodrigues_matches_the_radian_one) {
 }
 
 // ---- Rodrigues -------------------------------------------------------------------------------------
-TYPED_TEST(RotationMatrix, axis_angle_matrix_matches_the_reference_to_2eps) {
+TYPED_TEST(RotationMatrix, axis_angle_matrix_matches_the_reference_to_target) {
     using T = TypeParam;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision above long double";
     auto entries = make_stats<T>("rotation(axis, angle) entries");
@@ -348,7 +348,7 @@ TYPED_TEST(RotationMatrix, rotation_vector_matrix_of_nan_or_infinity_is_nan) {
 }
 
 // ---- logarithm -------------------------------------------------------------------------------------
-TYPED_TEST(RotationMatrix, matrix_log_is_within_4ulp_of_the_exact_log) {
+TYPED_TEST(RotationMatrix, matrix_log_is_within_target_of_the_exact_log) {
     using T = TypeParam;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision above long double";
     auto st = make_stats<T>("to_rotation_vector(m)", "ulp");
@@ -505,7 +505,7 @@ TYPED_TEST(RotationMatrix, nearest_rotation_returns_exact_rotations_unchanged) {
             }
 }
 
-TYPED_TEST(RotationMatrix, nearest_rotation_of_a_rotation_is_within_2eps_of_the_polar_factor) {
+TYPED_TEST(RotationMatrix, nearest_rotation_of_a_rotation_is_within_target_of_the_polar_factor) {
     using T = TypeParam;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision above long double";
     auto st = make_stats<T>("nearest_rotation(rotation) entries");

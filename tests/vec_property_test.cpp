@@ -19,11 +19,11 @@ TYPED_TEST_SUITE(vec_accuracy, scalar_types, );
 
 constexpr std::size_t base_cases = 100000;
 
-TYPED_TEST(vec_accuracy, length_is_within_2ulp_at_every_scale) {
+TYPED_TEST(vec_accuracy, length_is_within_target_at_every_scale) {
     if (!have_reference<TypeParam>) GTEST_SKIP() << "no reference precision above long double";
     vec_checks::length_is_within_2ulp_at_every_scale<TypeParam>(property_cases(base_cases));
 }
-TYPED_TEST(vec_accuracy, normalize_is_unit_to_2eps_at_every_scale) {
+TYPED_TEST(vec_accuracy, normalize_is_unit_to_target_at_every_scale) {
     if (!have_reference<TypeParam>) GTEST_SKIP() << "no reference precision above long double";
     vec_checks::normalize_is_unit_to_2eps_at_every_scale<TypeParam>(property_cases(base_cases));
 }

@@ -88,7 +88,7 @@ TYPED_TEST(AxisAngleGlm, angle_axis_needs_a_unit_axis_and_gyro_does_not) {
     EXPECT_LE(std::abs(norm(to_quat(axis_angle<T>{axis, T(1)})) - T(1)), T(2) * epsilon<T>());
 }
 
-TYPED_TEST(AxisAngleGlm, glm_angle_agrees_on_canonical_quaternions_and_gyro_is_within_3ulp) {
+TYPED_TEST(AxisAngleGlm, glm_angle_agrees_on_canonical_quaternions_and_gyro_is_within_target) {
     using T = TypeParam;
     if (!have_reference<T>) GTEST_SKIP() << "no reference precision above long double";
     auto gyro_err = make_stats<T>("gyro to_axis_angle(q).angle", "ulp");

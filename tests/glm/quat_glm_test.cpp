@@ -81,7 +81,7 @@ TYPED_TEST(QuatGlm, the_conversion_helpers_put_w_where_glm_expects_it) {
     EXPECT_EQ(from_glm(gm), m);
 }
 
-TYPED_TEST(QuatGlm, product_matches_glm_to_2eps) {
+TYPED_TEST(QuatGlm, product_matches_glm_to_target) {
     using T = TypeParam;
     const auto as = inputs<T>(101), bs = random_unit_quats<T>(as.size(), 102);
     std::size_t identical = 0;
@@ -99,7 +99,7 @@ TYPED_TEST(QuatGlm, product_matches_glm_to_2eps) {
                 as.size());
 }
 
-TYPED_TEST(QuatGlm, batch_multiply_matches_glm_products_to_2eps) {
+TYPED_TEST(QuatGlm, batch_multiply_matches_glm_products_to_target) {
     using T = TypeParam;
     for (const std::size_t n :
          {std::size_t(1), std::size_t(7), std::size_t(64), std::size_t(1001)}) {
