@@ -1,6 +1,8 @@
 // Edge cases of axis_angle.hpp: angle zero, zero axes, NaN and ±∞, half turns, q versus −q,
 // denormal and huge quaternions, singular matrices — one test per row of docs/edge_cases.md,
 // checking exactly the documented answer.
+#include <gyro/axis_angle.hpp>
+
 #include "support/edge_cases.hpp"
 #include "support/scalar_types.hpp"
 

@@ -1,6 +1,8 @@
 // Edge cases of complex.hpp: zero, NaN, ±∞, denormal and huge input to abs, arg, division,
 // inverse, normalize, exp, log, pow and the conversions — one test per row of docs/edge_cases.md,
 // checking exactly the documented answer.
+#include <gyro/complex.hpp>
+
 #include "support/edge_cases.hpp"
 #include "support/scalar_types.hpp"
 

@@ -2,6 +2,8 @@
 // quaternion, q versus −q, exact gimbal lock and its neighbourhood, half turns, tiny and huge
 // quaternions, non-rotation matrices, invalid convention values and names — one test per row of
 // docs/edge_cases.md, checking exactly the documented answer.
+#include <gyro/euler.hpp>
+
 #include "support/edge_cases.hpp"
 #include "support/scalar_types.hpp"
 

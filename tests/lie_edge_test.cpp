@@ -1,6 +1,8 @@
 // Edge cases of lie.hpp (SO(3); the SE(3) part is in rigid_edge_test.cpp): hat and vee, the
 // Jacobians at zero, of NaN, ±∞, huge and denormal rotation vectors — one test per row of
 // docs/edge_cases.md, checking exactly the documented answer.
+#include <gyro/lie.hpp>
+
 #include "support/edge_cases.hpp"
 #include "support/scalar_types.hpp"
 

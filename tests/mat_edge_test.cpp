@@ -1,6 +1,8 @@
 // Edge cases of mat.hpp: identity, zero and the default; NaN and ±∞ in products, determinant and
 // trace; singular and reflecting matrices; scalar products and raw-array loads — one test per row
 // of docs/edge_cases.md, checking exactly the documented answer.
+#include <gyro/mat.hpp>
+
 #include "support/edge_cases.hpp"
 #include "support/scalar_types.hpp"
 

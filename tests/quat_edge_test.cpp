@@ -1,6 +1,8 @@
 // Edge cases of quat.hpp: what each public function returns for the zero quaternion, NaN, ±∞,
 // denormal and huge components, non-unit input, q versus −q, half turns, and matrices that are not
 // rotations — one test per row of docs/edge_cases.md, checking exactly the documented answer.
+#include <gyro/quat.hpp>
+
 #include "support/edge_cases.hpp"
 #include "support/scalar_types.hpp"
 

@@ -1,6 +1,8 @@
 // Edge cases of rotation_matrix.hpp: NaN, ±∞, zero, denormal and huge angles, axes and rotation
 // vectors; reflections, singular, scaled and rank-deficient matrices — one test per row of
 // docs/edge_cases.md, checking exactly the documented answer.
+#include <gyro/rotation_matrix.hpp>
+
 #include "support/edge_cases.hpp"
 #include "support/scalar_types.hpp"
 

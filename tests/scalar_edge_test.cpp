@@ -1,5 +1,7 @@
 // Edge cases of scalar.hpp: radians and degrees of NaN, ±∞, ±0 and the largest value; the
 // constants — one test per row of docs/edge_cases.md, checking exactly the documented answer.
+#include <gyro/scalar.hpp>
+
 #include "support/edge_cases.hpp"
 #include "support/scalar_types.hpp"
 

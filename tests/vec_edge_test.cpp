@@ -1,6 +1,8 @@
 // Edge cases of vec.hpp: what each public function returns for zero, NaN, ±∞, denormal and huge
 // input — one test per row of docs/edge_cases.md, checking exactly the documented answer (bit for
 // bit where the doc says "exactly").
+#include <gyro/vec.hpp>
+
 #include "support/edge_cases.hpp"
 #include "support/scalar_types.hpp"
 

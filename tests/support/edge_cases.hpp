@@ -6,16 +6,14 @@
 //
 // docs/edge_cases.md lists every documented answer and the test that checks it.
 //
-// Includes: gyro/gyro.hpp, gyro/interpolate.hpp, support/compare.hpp, support/nan_max.hpp,
+// Includes: support/compare.hpp (vec, mat, complex, quat, euler, axis_angle), support/nan_max.hpp,
 // support/tol.hpp, <array>,
 // <cmath>, <limits>, <optional>, <vector>.
 #pragma once
 
-#include <gyro/gyro.hpp>
 #include "support/compare.hpp"
 #include "support/nan_max.hpp"
 #include "support/tol.hpp"
-#include <gyro/interpolate.hpp>
 
 #include <array>
 #include <cmath>
