@@ -156,24 +156,48 @@ def render(stats):
     return "\n".join(out).rstrip() + "\n"
 
 
+# The per-call rows of the speed table (bench/percall_bench.cpp): label, benchmark operation.
+SPEED_ROWS = [
+    ("`normalize(q)`", "normalize"),
+    ("`nlerp`", "nlerp"),
+    ("`angle(q)`", "angle"),
+    ("`angle(a, b)` (vs 2·acos\\|a·b\\|)", "angle2"),
+    ("exact `slerp`", "slerp"),
+    ("`quat::from_axis_angle`", "from_axis_angle"),
+    ("matrix → quaternion", "mat3_to_quat"),
+    ("Euler → quaternion (`quat(vec3)`)", "euler_to_quat"),
+    ("quaternion → Euler (`eulerAngles`)", "quat_to_euler"),
+    ("quaternion → matrix", "quat_to_mat3"),
+    ("`rotate(q[i], v[i])`", "rotate_pair"),
+    ("`a * b`", "multiply"),
+]
+
+
 def render_speed(results):
     sys.path.insert(0, __import__("os").path.dirname(__file__))
     import bench_summary  # the one reader of the bench JSON
 
     best = bench_summary.load(results)
-    ops = sorted({op for (_, op) in best})
 
     def ratio(build, op):
         d = best.get((build, op), {})
         g, l = d.get("gyro"), d.get("glm")
-        return f"{g / l:.2f}×" if g and l else "–"
+        if not (g and l):
+            return "–"
+        r = g / l
+        return f"**{r:.2f}**" if r <= 1.0 else f"{r:.2f}"
 
-    out = ["| operation | -O2, no -march | -O3 -march=native |", "|---|---:|---:|"]
-    for op in ops:
-        out.append(f"| `{op}` | {ratio('O2', op)} | {ratio('O3', op)} |")
-    out.append("")
-    out.append("gyro time ÷ GLM time per element (minimum over interleaved repetitions, both "
-               "implementations in one binary; below 1 gyro is faster).")
+    def cell(build, op, chain):
+        names = [f"{op}_chain/{t}" if chain else f"{op}/{t}/1024" for t in ("f32", "f64")]
+        return " / ".join(ratio(build, n) for n in names)
+
+    out = ["| operation (float / double) | -O2 loop | -O2 chain | -O3 native loop | "
+           "-O3 native chain |", "|---|---:|---:|---:|---:|"]
+    for label, op in SPEED_ROWS:
+        if not any((build, f"{op}/f32/1024") in best for build in ("O2", "O3")):
+            raise SystemExit(f"gen_tables: no percall results for '{op}' in the bench JSON")
+        out.append(f"| {label} | {cell('O2', op, False)} | {cell('O2', op, True)} | "
+                   f"{cell('O3', op, False)} | {cell('O3', op, True)} |")
     return "\n".join(out) + "\n"
 
 
