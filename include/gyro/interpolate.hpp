@@ -36,9 +36,8 @@ namespace detail {
 
 // ---- polynomial kernels: float and double -----------------------------------------------------
 // The exact slerp of float and double evaluates its transcendental functions with minimax
-// polynomials instead of calling libm: they are branch-free (with sqrt_nonneg below, a loop of
-// slerps vectorizes under the default math flags), several times faster than acos + 3 sin, and as
-// accurate as libm. Both are evaluated in double: float slerp works in double throughout and rounds once at the
+// polynomials instead of calling libm: branch-free, with two hardware square roots as the only
+// other long operations, and as accurate as libm. Both are evaluated in double: float slerp works in double throughout and rounds once at the
 // end (in float, the roundings of the weights alone would use up most of the 3ε angle target and
 // exceed the 2ε norm target; in double they are invisible after the final rounding). The coefficients were fitted for gyro (Lawson's
 // iteration for the weighted minimax problem, 50 digits); the "short" set is accurate to 2^-30
@@ -85,31 +84,6 @@ GYRO_HD constexpr double sinc_kernel(double u, bool long_set) noexcept {
         p = (c01 + c23 * u2) - 2.388890625682002243e-8 * u4;
     }
     return 1.0 + u * p;
-}
-
-/// √q for q ≥ 0 (double) without libm: an initial guess of 1/√q from the exponent bits, four
-/// Newton steps, one correction of the square root; within 1 ulp (not tested alone: slerp's tested
-/// bounds cover it), exactly 0 for q = 0, NaN for NaN. Why not sqrt(): with C's errno semantics (the default, -fmath-errno) GCC and Clang
-/// keep a branch around every sqrt, and a loop containing one does not vectorize. Used during constant
-/// evaluation it is detail::sqrt. Subnormal q is lifted exactly first.
-GYRO_HD inline GYRO_CONSTEXPR_MATH double sqrt_nonneg(double q) noexcept {
-    if (in_constant_evaluation()) return detail::sqrt(q);
-    const bool tiny = q < 0x1p-960; // subnormal or nearly: lift exactly by 2^600, result by 2^-300
-    const double qs = tiny ? q * 0x1p600 : q;
-    unsigned long long bits = 0;
-    std::memcpy(&bits, &qs, sizeof bits);
-    bits = 0x5fe6eb50c7b537a9ULL - (bits >> 1);
-    double r = 0.0;
-    std::memcpy(&r, &bits, sizeof r);
-    const double h = 0.5 * qs;
-    r = r * (1.5 - h * (r * r));
-    r = r * (1.5 - h * (r * r));
-    r = r * (1.5 - h * (r * r));
-    r = r * (1.5 - h * (r * r));
-    const double y = qs * r;
-    const double y1 = y + (qs - y * y) * (0.5 * r);
-    const double back = tiny ? 0x1p-300 : 1.0;
-    return is_zero(q) ? 0.0 : y1 * back;
 }
 
 /// x rounded to the nearest integer (halves away from zero), for |x| ≤ 2^27, the same in every
@@ -178,7 +152,7 @@ GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<T> slerp_kernel(quat<T> a_, qu
     // tan(φ/2) = ‖a − c‖/‖a + c‖, φ ∈ [0, π/2] the angle between a and c on the 3-sphere;
     // atan by π/4 + atan((m − p)/(m + p)) above tan(π/8)
     const double nm = dot(dm, dm), np = dot(dp, dp);
-    const double m = sqrt_nonneg(nm), p = sqrt_nonneg(np);
+    const double m = detail::sqrt(nm), p = detail::sqrt(np);
     const double z_small = m / p, z_big = (m - p) / (m + p);
     const bool big = m > 0.414213562373095048801688724209698079 * p; // tan(π/8)
     const double z = big ? z_big : z_small;
@@ -240,15 +214,14 @@ template <class T> GYRO_HD constexpr T cross_2d(complex<T> a, complex<T> b) noex
 ///     without it); NaN in any input gives NaN; zero inputs give NaN.
 /// Algorithm: φ = 2·atan2(‖a − b'‖, ‖a + b'‖) (never acos of the dot product), weights
 /// sin((1−t)φ)/sin φ and sin(tφ)/sin φ in the form t·sinc(tφ)/sinc(φ), exact at φ = 0. For float and
-/// double atan and sinc are minimax polynomials and the square root a branch-free Newton iteration,
-/// so loops of slerps vectorize (float is evaluated in double; timings against glm::slerp in
-/// docs/interpolation.md). The result for a·b within rounding of 0 depends on the sign of the
-/// rounded dot product: both arcs are then shortest.
+/// double atan and sinc are minimax polynomials, selected without branches (float is evaluated in
+/// double; timings against glm::slerp in docs/interpolation.md). The result for a·b within rounding
+/// of 0 depends on the sign of the rounded dot product: both arcs are then shortest.
 /// GLM: glm::slerp(a, b, t) — equally accurate on unit inputs (docs/accuracy.md has both errors),
-/// slower, not vectorizable (acos and three sin from libm), with an unnormalized lerp for a·b > 1 − ε.
+/// acos and three sin from libm, with an unnormalized lerp for a·b > 1 − ε.
 template <class T>
-[[nodiscard]] GYRO_HD inline GYRO_CONSTEXPR_MATH quat<T> slerp(quat<T> a, quat<T> b,
-                                                               detail::id_t<T> t) noexcept {
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<T>
+slerp(quat<T> a, quat<T> b, detail::id_t<T> t) noexcept {
     if constexpr (detail::has_slerp_kernel_v<T>) {
         return detail::slerp_kernel(a, b, t);
     } else {
