@@ -133,10 +133,17 @@ def check_headers(root):
             continue
         n += 1
         rel = os.path.relpath(path, root)
+        prev_no, prev = -1, ""
         for lineno, comment in header_comment_lines(read(path)):
+            body = comment.lstrip("/").strip()
+            # A figure broken over two comment lines ("reach 3.4" / "ulp") is one figure.
+            joined = prev + " " + body if prev_no == lineno - 1 else None
             for rx, what in MEASURED:
                 if rx.search(comment):
                     bad.append(f"{rel}:{lineno}: {what}: {comment.strip()}")
+                elif joined and rx.search(joined) and not rx.search(prev):
+                    bad.append(f"{rel}:{prev_no}-{lineno}: {what}: {joined}")
+            prev_no, prev = lineno, body
     return bad, f"{n} headers checked"
 
 

@@ -327,9 +327,9 @@ GYRO_HD GYRO_COLD GYRO_CONSTEXPR_MATH T angle_chords_cold(quat<T> a, quat<T> b) 
 /// where a and s·b are close, so small angles keep every digit; the argument stays below ½ (θ/4 <
 /// 30°). Both arguments carry the first-order correction for ‖a‖, ‖b‖ ≠ 1, so one libm call
 /// waits for nothing else. The sums run in double for float and, for double, in x87 long double
-/// where there is one (detail::angle_chord): in double alone the half chord's roundings reach 3.4
-/// ulp. Inputs with |‖a‖² − 1| or |‖b‖² − 1| above 64ε, and the other scalars and targets, take
-/// 4·atan2(‖a − s b‖, ‖a + s b‖) (detail::angle_chords), exact in scale.
+/// where there is one (detail::angle_chord): summed in double alone, the half chord's roundings
+/// can exceed the 3-ulp target. Inputs with |‖a‖² − 1| or |‖b‖² − 1| above 64ε, and the other
+/// scalars and targets, take 4·atan2(‖a − s b‖, ‖a + s b‖) (detail::angle_chords), exact in scale.
 template <class T>
 [[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH T angle(quat<T> a, quat<T> b) noexcept {
     GYRO_ASSERT(detail::loosely_unit(a) && detail::loosely_unit(b),
