@@ -23,9 +23,6 @@ using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeEuler, Scalars, );
 
 template <class T> euler_angles<T> E(T a, T b, T c) { return {a, b, c}; }
-template <class T> mat3<T> diag(T a, T b, T c) {
-    return mat3<T>::from_rows(a, 0, 0, 0, b, 0, 0, 0, c);
-}
 template <class T> bool is_zero_exactly(euler_angles<T> e) { return same_bits(e, E<T>(0, 0, 0)); }
 
 TYPED_TEST(EdgeEuler, zero_angles_give_exactly_the_identity_in_every_convention) {

@@ -21,10 +21,6 @@ template <class T> class EdgeQuat : public ::testing::Test {};
 using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeQuat, Scalars, );
 
-template <class T> mat3<T> diag(T a, T b, T c) {
-    return mat3<T>::from_rows(a, 0, 0, 0, b, 0, 0, 0, c);
-}
-
 // ---- named constructors ---------------------------------------------------------------------------
 TYPED_TEST(EdgeQuat, from_axis_angle_at_angle_zero_is_exactly_the_identity_for_every_finite_axis) {
     using T = TypeParam;

@@ -20,9 +20,6 @@ template <class T> class EdgeRotationMatrix : public ::testing::Test {};
 using Scalars = gyro_test::scalar_types;
 TYPED_TEST_SUITE(EdgeRotationMatrix, Scalars, );
 
-template <class T> mat3<T> diag(T a, T b, T c) {
-    return mat3<T>::from_rows(a, 0, 0, 0, b, 0, 0, 0, c);
-}
 /// A quarter turn about z with exact entries, times s.
 template <class T> mat3<T> quarter_z(T s) { return mat3<T>::from_rows(0, -s, 0, s, 0, 0, 0, 0, s); }
 

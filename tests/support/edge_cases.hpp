@@ -52,6 +52,10 @@ template <class T> inline bool is_identity_exactly(const gyro::mat3<T>& m) {
 template <class X> auto max_diff(const X& a, const X& b) { return max_abs_diff(a, b); }
 using gyro_test::tol; // k machine epsilons (support/tol.hpp)
 
+/// The diagonal matrix diag(a, b, c).
+template <class T> gyro::mat3<T> diag(T a, T b, T c) {
+    return gyro::mat3<T>::from_rows(a, 0, 0, 0, b, 0, 0, 0, c);
+}
 template <class T> gyro::quat<T> Q(T w, T x, T y, T z) {
     return gyro::quat<T>::from_wxyz(w, x, y, z);
 }
