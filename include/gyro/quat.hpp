@@ -308,8 +308,7 @@ template <> struct angle_chord<double> {
 /// scale-invariant, every scalar type.
 template <class T> GYRO_HD GYRO_CONSTEXPR_MATH T angle_chords(quat<T> a, quat<T> b) noexcept {
     using W = wider_t<T>;
-    const quat<W> wa = quat<W>::from_wxyz(W(a.w), W(a.x), W(a.y), W(a.z));
-    const quat<W> wb = quat<W>::from_wxyz(W(b.w), W(b.x), W(b.y), W(b.z));
+    const quat<W> wa = a.template cast<W>(), wb = b.template cast<W>();
     const quat<W> sb = dot(wa, wb) < W(0) ? -wb : wb;
     return static_cast<T>(W(4) * detail::atan2(norm(wa - sb), norm(wa + sb)));
 }
@@ -339,18 +338,15 @@ template <class T>
         if (!detail::in_constant_evaluation()) {
             using W = detail::wider_t<T>;
             using L = typename detail::angle_chord<T>::type;
-            const W aw = W(a.w), ax = W(a.x), ay = W(a.y), az = W(a.z);
-            const W bw = W(b.w), bx = W(b.x), by = W(b.y), bz = W(b.z);
-            const W d = (aw * bw + ax * bx) + (ay * by + az * bz);
-            const W da = ((aw * aw + ax * ax) + (ay * ay + az * az)) - W(1);
-            const W db = ((bw * bw + bx * bx) + (by * by + bz * bz)) - W(1);
+            const quat<W> wa = a.template cast<W>(), wb = b.template cast<W>();
+            const W d = dot(wa, wb);
+            const W da = dot(wa, wa) - W(1), db = dot(wb, wb) - W(1);
             constexpr W near = W(64) * W(detail::epsilon_v<T>);
             if (GYRO_LIKELY(detail::abs(da) <= near && detail::abs(db) <= near)) {
                 const W c = detail::abs(d);
-                const L s = d < W(0) ? L(-1) : L(1);
-                const L ew = L(aw) - s * L(bw), ex = L(ax) - s * L(bx);
-                const L ey = L(ay) - s * L(by), ez = L(az) - s * L(bz);
-                const L ee = (ew * ew + ex * ex) + (ey * ey + ez * ez);
+                const quat<L> la = wa.template cast<L>(), lb = wb.template cast<L>();
+                const quat<L> e = la - (d < W(0) ? -lb : lb); // a − s·b, exact where close
+                const L ee = dot(e, e);
                 // ‖e‖/(2·√((‖a‖² + ‖b‖²)/2)) = ‖e‖/2·(1 − (da + db)/4) to first order.
                 const W h = static_cast<W>(std::sqrt(ee) * (L(0.5) - L(da + db) * L(0.125)));
                 // c/(‖a‖‖b‖) = c·(1 − (da + db)/2) to first order in da, db.
