@@ -4,6 +4,10 @@
 //                         over vec3 is the comparison)
 //   rotate_pairwise       out[i] = rotate(q[i], v[i]), n = 1024
 //   multiply_pairwise     out[i] = a[i] * b[i], n = 1024
+//   normalize, conjugate, to_matrix, nlerp, slerp (n = 1024): the element-wise array forms against
+//                         GLM's loops (glm::normalize, glm::conjugate, glm::mat3_cast,
+//                         glm::slerp; GLM has no nlerp: its loop is normalize(mix(a, ±b, t)), the
+//                         line an engine writes); "_t" rows take an array of t, the others one t
 // Controls: "loop" — the matrix product written by hand over plain arrays (what the compiler makes
 // of the simplest code); "gyro_percall" — a loop of single gyro calls; "gyro_scalar" — the batch
 // API's scalar reference path; "memcpy" — a copy of the same number of bytes (the bandwidth roof).
@@ -228,6 +232,115 @@ template <class T> void multiply_glm(benchmark::State& state) {
     bench::set_items(state, pair_n);
 }
 
+// ---- element-wise quaternion operations ----------------------------------------------------------
+template <class T> struct elem_case {
+    bench::buffer<gyro::quat<T>> a, b, out;
+    bench::buffer<gyro::mat3<T>> m;
+    bench::buffer<T> t;
+    bench::buffer<glm::qua<T>> ga, gb, gout;
+    bench::buffer<glm::mat<3, 3, T>> gm;
+    elem_case()
+        : a(pair_n, 0), b(pair_n, 1), out(pair_n, 3), m(pair_n, 4), t(pair_n, 2), ga(pair_n, 0),
+          gb(pair_n, 1), gout(pair_n, 3), gm(pair_n, 4) {
+        const auto ra = bench::random_quats<T>(pair_n, bench::seed + 7);
+        const auto rb = bench::random_quats<T>(pair_n, bench::seed + 8);
+        for (std::size_t i = 0; i < pair_n; ++i) {
+            // slightly non-unit inputs for normalize (what drift after many products looks like)
+            a[i] = ra[i] * T(1.001);
+            b[i] = rb[i];
+            t[i] = T(i % 17) / T(16);
+            ga[i] = bench::to_glm(a[i]);
+            gb[i] = bench::to_glm(b[i]);
+        }
+    }
+};
+
+template <class T, class F> void elem_run(benchmark::State& state, F f) {
+    elem_case<T> c;
+    for (auto _ : state) {
+        f(c);
+        benchmark::ClobberMemory();
+    }
+    bench::set_items(state, pair_n);
+}
+
+template <class T> void register_elementwise(const std::string& t) {
+    using C = elem_case<T>;
+    const std::string n = "/" + t + "/" + std::to_string(pair_n) + "/";
+    const T t0 = T(0.3);
+    bench::add("normalize" + n + "gyro", [](benchmark::State& s) {
+        elem_run<T>(s, [](C& c) { gyro::normalize(c.a.data(), c.out.data(), pair_n); });
+    });
+    bench::add("normalize" + n + "glm", [](benchmark::State& s) {
+        elem_run<T>(s, [](C& c) {
+            for (std::size_t i = 0; i < pair_n; ++i)
+                c.gout[i] = glm::normalize(c.ga[i]);
+        });
+    });
+    bench::add("conjugate" + n + "gyro", [](benchmark::State& s) {
+        elem_run<T>(s, [](C& c) { gyro::conjugate(c.a.data(), c.out.data(), pair_n); });
+    });
+    bench::add("conjugate" + n + "glm", [](benchmark::State& s) {
+        elem_run<T>(s, [](C& c) {
+            for (std::size_t i = 0; i < pair_n; ++i)
+                c.gout[i] = glm::conjugate(c.ga[i]);
+        });
+    });
+    bench::add("to_matrix" + n + "gyro", [](benchmark::State& s) {
+        elem_run<T>(s, [](C& c) { gyro::to_matrix(c.b.data(), c.m.data(), pair_n); });
+    });
+    bench::add("to_matrix" + n + "glm", [](benchmark::State& s) {
+        elem_run<T>(s, [](C& c) {
+            for (std::size_t i = 0; i < pair_n; ++i)
+                c.gm[i] = glm::mat3_cast(c.gb[i]);
+        });
+    });
+    bench::add("nlerp" + n + "gyro", [t0](benchmark::State& s) {
+        elem_run<T>(s,
+                    [t0](C& c) { gyro::nlerp(c.a.data(), c.b.data(), t0, c.out.data(), pair_n); });
+    });
+    bench::add("nlerp" + n + "glm", [t0](benchmark::State& s) {
+        elem_run<T>(s, [t0](C& c) {
+            for (std::size_t i = 0; i < pair_n; ++i) {
+                const glm::qua<T> b = glm::dot(c.ga[i], c.gb[i]) < T(0) ? -c.gb[i] : c.gb[i];
+                c.gout[i] = glm::normalize(glm::lerp(c.ga[i], b, t0));
+            }
+        });
+    });
+    bench::add("nlerp_t" + n + "gyro", [](benchmark::State& s) {
+        elem_run<T>(
+            s, [](C& c) { gyro::nlerp(c.a.data(), c.b.data(), c.t.data(), c.out.data(), pair_n); });
+    });
+    bench::add("nlerp_t" + n + "glm", [](benchmark::State& s) {
+        elem_run<T>(s, [](C& c) {
+            for (std::size_t i = 0; i < pair_n; ++i) {
+                const glm::qua<T> b = glm::dot(c.ga[i], c.gb[i]) < T(0) ? -c.gb[i] : c.gb[i];
+                c.gout[i] = glm::normalize(glm::lerp(c.ga[i], b, c.t[i]));
+            }
+        });
+    });
+    bench::add("slerp" + n + "gyro", [t0](benchmark::State& s) {
+        elem_run<T>(s,
+                    [t0](C& c) { gyro::slerp(c.b.data(), c.a.data(), t0, c.out.data(), pair_n); });
+    });
+    bench::add("slerp" + n + "glm", [t0](benchmark::State& s) {
+        elem_run<T>(s, [t0](C& c) {
+            for (std::size_t i = 0; i < pair_n; ++i)
+                c.gout[i] = glm::slerp(c.gb[i], c.ga[i], t0);
+        });
+    });
+    bench::add("slerp_t" + n + "gyro", [](benchmark::State& s) {
+        elem_run<T>(
+            s, [](C& c) { gyro::slerp(c.b.data(), c.a.data(), c.t.data(), c.out.data(), pair_n); });
+    });
+    bench::add("slerp_t" + n + "glm", [](benchmark::State& s) {
+        elem_run<T>(s, [](C& c) {
+            for (std::size_t i = 0; i < pair_n; ++i)
+                c.gout[i] = glm::slerp(c.gb[i], c.ga[i], c.t[i]);
+        });
+    });
+}
+
 template <class T> void register_all() {
     const std::string t = bench::type_name<T>();
     std::vector<std::size_t> sizes{1024, std::size_t(1) << 20};
@@ -256,6 +369,7 @@ template <class T> void register_all() {
     bench::add("multiply_pairwise/" + t + "/" + n + "/gyro", multiply_gyro<T>);
     bench::add("multiply_pairwise/" + t + "/" + n + "/gyro_percall", multiply_gyro_percall<T>);
     bench::add("multiply_pairwise/" + t + "/" + n + "/glm", multiply_glm<T>);
+    register_elementwise<T>(t);
 }
 
 } // namespace

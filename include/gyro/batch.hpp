@@ -10,6 +10,10 @@
 //   rotate(unit_q, x, y, z, out_x, out_y, out_z, n)   the same for SoA arrays
 //   rotate(unit_qs, in, out, n)                       out[i] = rotate(unit_qs[i], in[i])
 //   multiply(a, b, out, n)                            out[i] = a[i] * b[i]
+//   normalize(in, out, n), conjugate(in, out, n)      out[i] = normalize(in[i]), conjugate(in[i])
+//   to_matrix(in, out_matrices, n)                    out[i] = to_matrix(in[i])
+//   nlerp(a, b, t, out, n), slerp(a, b, t, out, n)    out[i] = nlerp(a[i], b[i], t) — t one
+//                                                     value, or an array: t[i]
 //
 // Conventions: those of quat.hpp (Hamilton, active rotation of column vectors, a * b applies b
 // first). Outputs may be the inputs (in == out works: every element is read before it is written,
@@ -47,7 +51,7 @@
 //   NaN in a vector gives NaN in that output only; NaN in q gives NaN everywhere.
 // - Host only: these functions are not GYRO_HD.
 //
-// Includes: quat.hpp, <cstddef>, <type_traits>, <span> (C++20), detail/batch_x86.hpp or
+// Includes: quat.hpp, interpolate.hpp (through detail/batch_quat.hpp), <cstddef>, <type_traits>, <span> (C++20), detail/batch_x86.hpp or
 // detail/batch_neon.hpp (intrinsics headers) for the SIMD paths.
 #pragma once
 
@@ -71,6 +75,8 @@
 #ifndef GYRO_BATCH_SIMD_ISA
 #define GYRO_BATCH_SIMD_ISA "scalar"
 #endif
+
+#include "detail/batch_quat.hpp"
 
 namespace gyro {
 
@@ -163,6 +169,92 @@ inline void multiply(const quat<T>* a, const quat<T>* b, quat<T>* out, std::size
     detail::multiply_scalar(a, b, out, n);
 }
 
+// ---- one operation per element: normalize, conjugate, to_matrix, nlerp, slerp -------------------
+// out[i] is the single-value function of element i (quat.hpp, interpolate.hpp): the same
+// contract, bounds and answers for bad input (zero, NaN, ∞), and the same arithmetic — bit for
+// bit, except where the compiler contracts multiply-adds differently in the two (then within the
+// single-value function's bound). out may be any of the inputs (in place); otherwise outputs must
+// not overlap inputs. Float and double take SIMD paths on x86 with GCC and clang
+// (detail/batch_quat.hpp), everything else the plain loops.
+
+/// out[i] = normalize(in[i]): q/‖q‖, NaN for a zero or non-finite element.
+template <class T> inline void normalize(const quat<T>* in, quat<T>* out, std::size_t n) noexcept {
+#if defined(GYRO_DETAIL_BATCH_VEXT)
+    if constexpr (detail::vext::aos_simd_v<T>) {
+        detail::vext::normalize(in, out, n);
+        return;
+    }
+#endif
+    detail::normalize_scalar(in, out, n);
+}
+
+/// out[i] = conjugate(in[i]) (x, y, z negated: the inverse of a unit quaternion).
+template <class T> inline void conjugate(const quat<T>* in, quat<T>* out, std::size_t n) noexcept {
+#if defined(GYRO_DETAIL_BATCH_VEXT)
+    if constexpr (detail::vext::aos_simd_v<T>) {
+        detail::vext::conjugate(in, out, n);
+        return;
+    }
+#endif
+    detail::conjugate_scalar(in, out, n);
+}
+
+/// out[i] = to_matrix(in[i]): the rotation matrix of each unit quaternion (‖q‖² times it for a
+/// non-unit q).
+template <class T> inline void to_matrix(const quat<T>* in, mat3<T>* out, std::size_t n) noexcept {
+    detail::to_matrix_scalar(in, out, n);
+}
+
+/// out[i] = nlerp(a[i], b[i], t): one t for every pair. out may be a or b.
+template <class T>
+inline void nlerp(const quat<T>* a, const quat<T>* b, detail::id_t<T> t, quat<T>* out,
+                  std::size_t n) noexcept {
+#if defined(GYRO_DETAIL_BATCH_VEXT)
+    if constexpr (detail::vext::aos_simd_v<T>) {
+        detail::vext::nlerp(a, b, t, out, n);
+        return;
+    }
+#endif
+    detail::nlerp_scalar(a, b, t, out, n);
+}
+/// out[i] = nlerp(a[i], b[i], t[i]): a t per pair. out may be a or b.
+template <class T>
+inline void nlerp(const quat<T>* a, const quat<T>* b, const detail::id_t<T>* t, quat<T>* out,
+                  std::size_t n) noexcept {
+#if defined(GYRO_DETAIL_BATCH_VEXT)
+    if constexpr (detail::vext::aos_simd_v<T>) {
+        detail::vext::nlerp(a, b, t, out, n);
+        return;
+    }
+#endif
+    detail::nlerp_scalar(a, b, t, out, n);
+}
+
+/// out[i] = slerp(a[i], b[i], t): one t for every pair. out may be a or b.
+template <class T>
+inline void slerp(const quat<T>* a, const quat<T>* b, detail::id_t<T> t, quat<T>* out,
+                  std::size_t n) noexcept {
+#if defined(GYRO_DETAIL_BATCH_VEXT)
+    if constexpr (detail::vext::soa_simd_v<T>) {
+        detail::vext::slerp(a, b, t, out, n);
+        return;
+    }
+#endif
+    detail::slerp_scalar(a, b, t, out, n);
+}
+/// out[i] = slerp(a[i], b[i], t[i]): a t per pair. out may be a or b.
+template <class T>
+inline void slerp(const quat<T>* a, const quat<T>* b, const detail::id_t<T>* t, quat<T>* out,
+                  std::size_t n) noexcept {
+#if defined(GYRO_DETAIL_BATCH_VEXT)
+    if constexpr (detail::vext::soa_simd_v<T>) {
+        detail::vext::slerp(a, b, t, out, n);
+        return;
+    }
+#endif
+    detail::slerp_scalar(a, b, t, out, n);
+}
+
 #if GYRO_HAS_SPAN
 // ---- std::span overloads (C++20). Every output span must be as long as the inputs (checked by
 // GYRO_ASSERT; without assertions, only the common length is processed, so nothing is written out
@@ -207,6 +299,57 @@ inline void multiply(std::span<const quat<T>> a, std::span<const quat<detail::id
                 "multiply(a, b, out): spans of different sizes");
     multiply(a.data(), b.data(), out.data(),
              detail::common_size(a.size(), detail::common_size(b.size(), out.size())));
+}
+template <class T>
+inline void normalize(std::span<const quat<T>> in, std::span<quat<detail::id_t<T>>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "normalize(in, out): spans of different sizes");
+    normalize(in.data(), out.data(), detail::common_size(in.size(), out.size()));
+}
+template <class T>
+inline void conjugate(std::span<const quat<T>> in, std::span<quat<detail::id_t<T>>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "conjugate(in, out): spans of different sizes");
+    conjugate(in.data(), out.data(), detail::common_size(in.size(), out.size()));
+}
+template <class T>
+inline void to_matrix(std::span<const quat<T>> in, std::span<mat3<detail::id_t<T>>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "to_matrix(in, out): spans of different sizes");
+    to_matrix(in.data(), out.data(), detail::common_size(in.size(), out.size()));
+}
+template <class T>
+inline void nlerp(std::span<const quat<T>> a, std::span<const quat<detail::id_t<T>>> b,
+                  detail::id_t<T> t, std::span<quat<detail::id_t<T>>> out) noexcept {
+    GYRO_ASSERT(a.size() == b.size() && a.size() == out.size(),
+                "nlerp(a, b, t, out): spans of different sizes");
+    nlerp(a.data(), b.data(), t, out.data(),
+          detail::common_size(a.size(), detail::common_size(b.size(), out.size())));
+}
+template <class T>
+inline void nlerp(std::span<const quat<T>> a, std::span<const quat<detail::id_t<T>>> b,
+                  std::span<const detail::id_t<T>> t,
+                  std::span<quat<detail::id_t<T>>> out) noexcept {
+    GYRO_ASSERT(a.size() == b.size() && a.size() == t.size() && a.size() == out.size(),
+                "nlerp(a, b, t, out): spans of different sizes");
+    nlerp(a.data(), b.data(), t.data(), out.data(),
+          detail::common_size(detail::common_size(a.size(), t.size()),
+                              detail::common_size(b.size(), out.size())));
+}
+template <class T>
+inline void slerp(std::span<const quat<T>> a, std::span<const quat<detail::id_t<T>>> b,
+                  detail::id_t<T> t, std::span<quat<detail::id_t<T>>> out) noexcept {
+    GYRO_ASSERT(a.size() == b.size() && a.size() == out.size(),
+                "slerp(a, b, t, out): spans of different sizes");
+    slerp(a.data(), b.data(), t, out.data(),
+          detail::common_size(a.size(), detail::common_size(b.size(), out.size())));
+}
+template <class T>
+inline void slerp(std::span<const quat<T>> a, std::span<const quat<detail::id_t<T>>> b,
+                  std::span<const detail::id_t<T>> t,
+                  std::span<quat<detail::id_t<T>>> out) noexcept {
+    GYRO_ASSERT(a.size() == b.size() && a.size() == t.size() && a.size() == out.size(),
+                "slerp(a, b, t, out): spans of different sizes");
+    slerp(a.data(), b.data(), t.data(), out.data(),
+          detail::common_size(detail::common_size(a.size(), t.size()),
+                              detail::common_size(b.size(), out.size())));
 }
 #endif
 
