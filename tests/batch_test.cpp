@@ -7,6 +7,7 @@
 // can run is checked. A binary built for an instruction set the CPU lacks skips its tests.
 #include <gyro/batch.hpp>
 
+#include "support/contraction.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
 #include "support/scalar_types.hpp"
@@ -14,15 +15,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
 namespace {
 
+using gyro::mat3;
 using gyro::quat;
 using gyro::vec3;
 using namespace gyro_test;
@@ -453,6 +457,146 @@ TYPED_TEST(batch_typed, multiply_pairwise_matches_the_product_and_in_place_bit_f
     if constexpr (have_reference<T>) expect_within(acc, 2); // the scalar product's bound
 }
 
+// ---- element-wise operations: normalize, conjugate, to_matrix, nlerp, slerp -----------------------
+/// Inputs for the element-wise forms: random unit and non-unit quaternions, with every kind of
+/// bad input of the single-value functions' contracts planted at a few positions (zero, NaN, ∞,
+/// tiny, huge, subnormal, a near-antipodal pair), so that SIMD blocks meet them at every lane.
+template <class T> struct elementwise_inputs {
+    std::vector<quat<T>> a, b;
+    std::vector<T> t;
+    explicit elementwise_inputs(std::size_t n, std::uint32_t seed) : a(n), b(n), t(n) {
+        auto ra = random_unit_quats<T>(n, seed), rb = random_unit_quats<T>(n, seed + 1);
+        const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+        const T tiny = std::numeric_limits<T>::min() * T(4);
+        const T sub = std::numeric_limits<T>::denorm_min() * T(3);
+        for (std::size_t i = 0; i < n; ++i) {
+            a[i] = ra[i] * (i % 3 == 0 ? T(1) : T(1.25));
+            b[i] = i % 5 == 0 ? -rb[i] : rb[i];
+            t[i] = i % 11 == 0 ? T(-0.5) : (i % 13 == 0 ? T(1.75) : T(i % 9) / T(8));
+            switch (i % 23) {
+            case 3:
+                a[i] = quat<T>::from_wxyz(0, 0, 0, 0);
+                break;
+            case 7:
+                a[i] = quat<T>::from_wxyz(nan, 0, 0, 1);
+                break;
+            case 9:
+                b[i] = quat<T>::from_wxyz(1, inf, 0, 0);
+                break;
+            case 12:
+                a[i] = a[i] * tiny;
+                break;
+            case 14:
+                a[i] = quat<T>::from_wxyz(sub, 0, sub, 0);
+                break;
+            case 17:
+                a[i] = a[i] * (std::numeric_limits<T>::max() / T(4));
+                break;
+            case 19:
+                b[i] = -a[i] * T(1 - gyro::epsilon<T>());
+                break; // antipodes
+            case 21:
+                t[i] = nan;
+                break;
+            default:
+                break;
+            }
+        }
+    }
+};
+
+/// The batch result against the single-value one: the same bits without contraction; with it,
+/// every finite component within `k` ε of the result's scale, and the others identical (NaN where
+/// the single-value function gives NaN, the same infinity).
+template <class T>::testing::AssertionResult same_result(quat<T> got, quat<T> want, double k) {
+    const T g[4] = {got.x, got.y, got.z, got.w}, w[4] = {want.x, want.y, want.z, want.w};
+    double scale = 1;
+    for (const T c : w)
+        if (std::isfinite(c)) scale = std::max(scale, std::abs(static_cast<double>(c)));
+    const double tol = k * static_cast<double>(gyro::epsilon<T>()) * scale;
+    for (int c = 0; c < 4; ++c) {
+        const bool both_finite = std::isfinite(g[c]) && std::isfinite(w[c]);
+        const bool ok =
+            !gyro_test::fp_contraction || !both_finite
+                ? identical(g[c], w[c])
+                : std::abs(static_cast<double>(g[c]) - static_cast<double>(w[c])) <= tol;
+        if (!ok)
+            return ::testing::AssertionFailure()
+                   << "got " << describe(got, vec3<T>{}) << " want " << describe(want, vec3<T>{});
+    }
+    return ::testing::AssertionSuccess();
+}
+
+TYPED_TEST(batch_typed, elementwise_forms_equal_the_single_value_functions_at_every_length) {
+    using T = TypeParam;
+    const double k = 8; // two roundings apart at most, where contraction fuses differently
+    for (const std::size_t n : lengths()) {
+        if (n > 100 && n != 2049) continue;
+        const elementwise_inputs<T> in(n, 40 + static_cast<std::uint32_t>(n));
+        std::vector<quat<T>> out(n + 1), two(n);
+        std::vector<mat3<T>> m(n);
+        const quat<T> guard = quat<T>::from_wxyz(T(7), T(7), T(7), T(7));
+        out[n] = guard; // nothing written past n
+        gyro::normalize(in.a.data(), out.data(), n);
+        for (std::size_t i = 0; i < n; ++i)
+            ASSERT_TRUE(same_result(out[i], gyro::normalize(in.a[i]), k))
+                << "normalize n=" << n << " i=" << i;
+        gyro::conjugate(in.a.data(), out.data(), n);
+        for (std::size_t i = 0; i < n; ++i)
+            ASSERT_TRUE(identical(out[i], gyro::conjugate(in.a[i])))
+                << "conjugate n=" << n << " i=" << i;
+        gyro::to_matrix(in.b.data(), m.data(), n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const mat3<T> want = gyro::to_matrix(in.b[i]);
+            for (int e = 0; e < 9; e += 3)
+                ASSERT_TRUE(
+                    same_result(quat<T>::from_xyzw(m[i].e[e], m[i].e[e + 1], m[i].e[e + 2], 0),
+                                quat<T>::from_xyzw(want.e[e], want.e[e + 1], want.e[e + 2], 0), k))
+                    << "to_matrix n=" << n << " i=" << i;
+        }
+        gyro::nlerp(in.a.data(), in.b.data(), T(0.375), out.data(), n);
+        for (std::size_t i = 0; i < n; ++i)
+            ASSERT_TRUE(same_result(out[i], gyro::nlerp(in.a[i], in.b[i], T(0.375)), k))
+                << "nlerp n=" << n << " i=" << i;
+        gyro::nlerp(in.a.data(), in.b.data(), in.t.data(), out.data(), n);
+        for (std::size_t i = 0; i < n; ++i)
+            ASSERT_TRUE(same_result(out[i], gyro::nlerp(in.a[i], in.b[i], in.t[i]), k))
+                << "nlerp t[] n=" << n << " i=" << i;
+        // slerp: unit inputs (its contract); one t inside [0, 1], one outside, and t[]
+        std::vector<quat<T>> ua(n), ub(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            ua[i] = gyro::normalize(in.a[i]);
+            ub[i] = gyro::normalize(in.b[i]);
+        }
+        for (const T t : {T(0), T(0.375), T(1), T(-0.5), T(2.5)}) {
+            gyro::slerp(ua.data(), ub.data(), t, out.data(), n);
+            for (std::size_t i = 0; i < n; ++i)
+                ASSERT_TRUE(same_result(out[i], gyro::slerp(ua[i], ub[i], t), k))
+                    << "slerp t=" << t << " n=" << n << " i=" << i;
+        }
+        gyro::slerp(ua.data(), ub.data(), in.t.data(), out.data(), n);
+        for (std::size_t i = 0; i < n; ++i)
+            ASSERT_TRUE(same_result(out[i], gyro::slerp(ua[i], ub[i], in.t[i]), k))
+                << "slerp t[] n=" << n << " i=" << i;
+        ASSERT_TRUE(identical(out[n], guard)) << n;
+        // in place (out = a) gives the out-of-place bits
+        gyro::slerp(ua.data(), ub.data(), in.t.data(), two.data(), n);
+        gyro::slerp(ua.data(), ub.data(), in.t.data(), ua.data(), n);
+        gyro::nlerp(in.a.data(), in.b.data(), T(0.25), out.data(), n);
+        std::vector<quat<T>> a2 = in.a;
+        gyro::nlerp(a2.data(), in.b.data(), T(0.25), a2.data(), n);
+        for (std::size_t i = 0; i < n; ++i) {
+            ASSERT_TRUE(identical(ua[i], two[i])) << "slerp in place n=" << n << " i=" << i;
+            ASSERT_TRUE(identical(a2[i], out[i])) << "nlerp in place n=" << n << " i=" << i;
+        }
+        a2 = in.a;
+        gyro::normalize(a2.data(), a2.data(), n);
+        gyro::normalize(in.a.data(), out.data(), n);
+        for (std::size_t i = 0; i < n; ++i)
+            ASSERT_TRUE(identical(a2[i], out[i])) << "normalize in place n=" << n << " i=" << i;
+    }
+}
+
 #if defined(__cpp_lib_span)
 TEST(batch_span, span_overloads_take_vectors_and_arrays) {
     GYRO_SKIP_UNLESS_CPU_RUNS_THIS_BINARY();
@@ -482,6 +626,32 @@ TEST(batch_span, span_overloads_take_vectors_and_arrays) {
     gyro::multiply(std::span<const quat<float>>(qs), qs, prod);
     gyro::multiply(qs.data(), qs.data(), prod_ref.data(), in.size());
     EXPECT_EQ(prod, prod_ref);
+
+    // the element-wise forms
+    const std::vector<quat<float>> a = random_unit_quats<float>(19, 83);
+    const std::vector<float> t(a.size(), 0.25f);
+    const std::span<const quat<float>> sa(a);
+    std::vector<quat<float>> e(a.size()), e_ref(a.size());
+    std::vector<gyro::mat3<float>> m(a.size()), m_ref(a.size());
+    gyro::normalize(sa, e);
+    gyro::normalize(a.data(), e_ref.data(), a.size());
+    EXPECT_EQ(e, e_ref);
+    gyro::conjugate(sa, e);
+    gyro::conjugate(a.data(), e_ref.data(), a.size());
+    EXPECT_EQ(e, e_ref);
+    gyro::to_matrix(sa, m);
+    gyro::to_matrix(a.data(), m_ref.data(), a.size());
+    EXPECT_EQ(m, m_ref);
+    gyro::nlerp(sa, qs, 0.25f, e);
+    gyro::nlerp(a.data(), qs.data(), 0.25f, e_ref.data(), a.size());
+    EXPECT_EQ(e, e_ref);
+    gyro::nlerp(sa, qs, t, e);
+    EXPECT_EQ(e, e_ref);
+    gyro::slerp(sa, qs, 0.25f, e);
+    gyro::slerp(a.data(), qs.data(), 0.25f, e_ref.data(), a.size());
+    EXPECT_EQ(e, e_ref);
+    gyro::slerp(sa, qs, t, e);
+    EXPECT_EQ(e, e_ref);
 }
 #endif
 

@@ -49,8 +49,9 @@ inline constexpr bool has_slerp_kernel_v = std::is_same_v<T, float> || std::is_s
 /// dependency chains than Horner's). Relative error 2^-30.5 (short set) and 2^-59.4 (long) before
 /// rounding.
 /// D is double or a SIMD vector of doubles (the batch slerp of batch.hpp evaluates the same
-/// polynomials on whole registers).
-template <class D> GYRO_HD constexpr D atan_kernel(D z, bool long_set) noexcept {
+/// polynomials on whole registers). Always inlined: an out-of-line copy for a vector type could be
+/// shared between translation units built for different instruction sets.
+template <class D> GYRO_HD GYRO_FORCEINLINE constexpr D atan_kernel(D z, bool long_set) noexcept {
     const D u = z * z, u2 = u * u, u4 = u2 * u2;
     if (long_set) {
         const D c01 = -0.3333333333333319616 + 0.1999999999995324621 * u;
@@ -71,7 +72,7 @@ template <class D> GYRO_HD constexpr D atan_kernel(D z, bool long_set) noexcept 
 /// sin(x)/x for |x| ≤ π/2, as a function of u = x²: 1 + u·Q(u), Q in Estrin's form. Relative error
 /// 2^-35.3 (short set) and 2^-61.6 (long) before rounding.
 /// D as for atan_kernel.
-template <class D> GYRO_HD constexpr D sinc_kernel(D u, bool long_set) noexcept {
+template <class D> GYRO_HD GYRO_FORCEINLINE constexpr D sinc_kernel(D u, bool long_set) noexcept {
     const D u2 = u * u, u4 = u2 * u2;
     if (long_set) {
         const D c01 = -0.1666666666666666557 + 0.008333333333333194304 * u;

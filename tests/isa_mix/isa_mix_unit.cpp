@@ -104,6 +104,9 @@ report ISA_MIX_CAT(report_, ISA_MIX_UNIT)() {
     gyro::rotate(q, in, out, n);
     gyro::rotate(qs, in, pairwise, n);
     gyro::multiply(qs, qs, prod, n);
+    quat<float> unit[n], halfway[n];
+    gyro::normalize(prod, unit, n);
+    gyro::slerp(qs, unit, 0.5f, halfway, n);
 
     double worst = 0;
     const mat_d m = matrix_of(qd);
@@ -118,6 +121,13 @@ report ISA_MIX_CAT(report_, ISA_MIX_UNIT)() {
                              double(prod[i].y) - e[2], double(prod[i].z) - e[3]};
         const double dn = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + d[3] * d[3]);
         worst = std::fmax(worst, dn / double(std::numeric_limits<float>::epsilon()));
+        // the element-wise forms against the single-value functions (within a few ε of them)
+        const quat<float> nu = gyro::normalize(prod[i]), h = gyro::slerp(qs[i], nu, 0.5f);
+        const quat<float> du = unit[i] - nu, dh = halfway[i] - h;
+        worst = std::fmax(worst,
+                          double(gyro::norm(du)) / double(std::numeric_limits<float>::epsilon()));
+        worst = std::fmax(worst,
+                          double(gyro::norm(dh)) / double(std::numeric_limits<float>::epsilon()));
     }
     return report{ISA_MIX_STR(ISA_MIX_UNIT),
                   ISA_MIX_STR(GYRO_BATCH_ISA_NS),
