@@ -16,7 +16,8 @@
 // - to_matrix: the scalar loop (the stores of nine entries per quaternion dominate).
 // Results equal the single-value functions bit for bit unless the compiler contracts a
 // multiply-add into an FMA in one and not the other (then within the single-value functions'
-// bounds). x86 with GCC or clang only; elsewhere (MSVC, NEON, long double) the scalar loops.
+// bounds). x86 with GCC or clang only (double on SSE2: SSE2 intrinsics, a quaternion in two
+// registers); elsewhere (MSVC, NEON, long double) the scalar loops.
 //
 // Includes: ../interpolate.hpp, batch_scalar.hpp, <cstddef>, <cstdint>, <cstring>, <utility>.
 #pragma once
@@ -214,22 +215,94 @@ template <class T> GYRO_FORCEINLINE bool safe_sums(typename aos<T>::v s) noexcep
     return all_set((s >= safe_square_sum_min<T>()) & (s <= max_v<T>));
 }
 
-template <class T> inline void normalize(const quat<T>* in, quat<T>* out, std::size_t n) noexcept {
-    constexpr std::size_t per = std::size_t(aos<T>::lanes) / 4;
-    const std::size_t whole = n - n % per;
-    std::size_t i = 0;
-    for (; i < whole; i += per) {
-        const typename aos<T>::v v = load(in + i);
-        const typename aos<T>::v s = quat_sums<T>(v * v);
-        if (GYRO_LIKELY(safe_sums<T>(s))) {
-            store(out + i, v / sqrt_lanes(s));
+#if GYRO_BATCH_X86_LEVEL < 2
+// ---- double on SSE2: a quaternion in two registers, (x, y) and (z, w) -------------------------
+namespace sse2_double {
+struct q2 {
+    __m128d xy, zw;
+};
+GYRO_FORCEINLINE q2 load(const quat<double>* p) noexcept {
+    return {_mm_loadu_pd(&p->x), _mm_loadu_pd(&p->z)};
+}
+GYRO_FORCEINLINE void store(quat<double>* p, q2 v) noexcept {
+    _mm_storeu_pd(&p->x, v.xy);
+    _mm_storeu_pd(&p->z, v.zw);
+}
+// dot(a, b) in both lanes: (x·x' + w·w') + (y·y' + z·z'), dot()'s terms in dot()'s order
+// (addition commutes exactly).
+GYRO_FORCEINLINE __m128d dot2(q2 a, q2 b) noexcept {
+    const __m128d p = _mm_mul_pd(a.xy, b.xy), r = _mm_mul_pd(a.zw, b.zw);
+    const __m128d s = _mm_add_pd(p, _mm_shuffle_pd(r, r, 1)); // (x + w, y + z)
+    return _mm_add_pd(s, _mm_shuffle_pd(s, s, 1));
+}
+GYRO_FORCEINLINE bool safe(__m128d s) noexcept {
+    const __m128d ok = _mm_and_pd(_mm_cmpge_pd(s, _mm_set1_pd(safe_square_sum_min<double>())),
+                                  _mm_cmple_pd(s, _mm_set1_pd(max_v<double>)));
+    return _mm_movemask_pd(ok) == 3;
+}
+inline void normalize(const quat<double>* in, quat<double>* out, std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i) {
+        const q2 v = load(in + i);
+        const __m128d s = dot2(v, v);
+        if (GYRO_LIKELY(safe(s))) {
+            const __m128d r = _mm_sqrt_pd(s);
+            store(out + i, {_mm_div_pd(v.xy, r), _mm_div_pd(v.zw, r)});
         } else {
-            for (std::size_t k = 0; k < per; ++k)
-                out[i + k] = gyro::normalize(in[i + k]);
+            out[i] = gyro::normalize(in[i]);
         }
     }
-    for (; i < n; ++i)
-        out[i] = gyro::normalize(in[i]);
+}
+// nlerp()'s operations in its order; t per element from t_at(i).
+template <class Tf>
+inline void nlerp(const quat<double>* a, const quat<double>* b, Tf t_at, quat<double>* out,
+                  std::size_t n) noexcept {
+    const __m128d sign = _mm_set1_pd(-0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double ts = t_at(i);
+        const __m128d t = _mm_set1_pd(ts), u = _mm_set1_pd(1.0 - ts);
+        const q2 va = load(a + i), vb = load(b + i);
+        const q2 tb{_mm_mul_pd(t, vb.xy), _mm_mul_pd(t, vb.zw)};
+        const __m128d flip = _mm_and_pd(_mm_cmplt_pd(dot2(va, vb), _mm_setzero_pd()), sign);
+        const q2 q{_mm_add_pd(_mm_mul_pd(u, va.xy), _mm_xor_pd(tb.xy, flip)),
+                   _mm_add_pd(_mm_mul_pd(u, va.zw), _mm_xor_pd(tb.zw, flip))};
+        const __m128d s = dot2(q, q);
+        if (GYRO_LIKELY(safe(s))) {
+            const __m128d r = _mm_sqrt_pd(s);
+            store(out + i, {_mm_div_pd(q.xy, r), _mm_div_pd(q.zw, r)});
+        } else {
+            double c[4];
+            _mm_storeu_pd(c, q.xy);
+            _mm_storeu_pd(c + 2, q.zw);
+            out[i] = gyro::normalize(quat<double>::from_xyzw(c[0], c[1], c[2], c[3]));
+        }
+    }
+}
+} // namespace sse2_double
+#endif
+
+template <class T> inline void normalize(const quat<T>* in, quat<T>* out, std::size_t n) noexcept {
+#if GYRO_BATCH_X86_LEVEL < 2
+    if constexpr (std::is_same_v<T, double>) {
+        sse2_double::normalize(in, out, n);
+    } else
+#endif
+    {
+        constexpr std::size_t per = std::size_t(aos<T>::lanes) / 4;
+        const std::size_t whole = n - n % per;
+        std::size_t i = 0;
+        for (; i < whole; i += per) {
+            const typename aos<T>::v v = load(in + i);
+            const typename aos<T>::v s = quat_sums<T>(v * v);
+            if (GYRO_LIKELY(safe_sums<T>(s))) {
+                store(out + i, v / sqrt_lanes(s));
+            } else {
+                for (std::size_t k = 0; k < per; ++k)
+                    out[i + k] = gyro::normalize(in[i + k]);
+            }
+        }
+        for (; i < n; ++i)
+            out[i] = gyro::normalize(in[i]);
+    }
 }
 
 template <class T> inline void conjugate(const quat<T>* in, quat<T>* out, std::size_t n) noexcept {
@@ -285,27 +358,43 @@ GYRO_FORCEINLINE void nlerp_block(const quat<T>* a, const quat<T>* b, typename a
 
 template <class T>
 inline void nlerp(const quat<T>* a, const quat<T>* b, T t, quat<T>* out, std::size_t n) noexcept {
-    constexpr std::size_t per = std::size_t(aos<T>::lanes) / 4;
-    typename aos<T>::v tv;
-    for (int k = 0; k < aos<T>::lanes; ++k)
-        tv[k] = t;
-    const std::size_t whole = n - n % per;
-    std::size_t i = 0;
-    for (; i < whole; i += per)
-        nlerp_block(a + i, b + i, tv, out + i);
-    for (; i < n; ++i)
-        out[i] = gyro::nlerp(a[i], b[i], t);
+#if GYRO_BATCH_X86_LEVEL < 2
+    if constexpr (std::is_same_v<T, double>) {
+        sse2_double::nlerp(
+            a, b, [t](std::size_t) { return t; }, out, n);
+    } else
+#endif
+    {
+        constexpr std::size_t per = std::size_t(aos<T>::lanes) / 4;
+        typename aos<T>::v tv;
+        for (int k = 0; k < aos<T>::lanes; ++k)
+            tv[k] = t;
+        const std::size_t whole = n - n % per;
+        std::size_t i = 0;
+        for (; i < whole; i += per)
+            nlerp_block(a + i, b + i, tv, out + i);
+        for (; i < n; ++i)
+            out[i] = gyro::nlerp(a[i], b[i], t);
+    }
 }
 template <class T>
 inline void nlerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out,
                   std::size_t n) noexcept {
-    constexpr std::size_t per = std::size_t(aos<T>::lanes) / 4;
-    const std::size_t whole = n - n % per;
-    std::size_t i = 0;
-    for (; i < whole; i += per)
-        nlerp_block(a + i, b + i, spread_t(t + i), out + i);
-    for (; i < n; ++i)
-        out[i] = gyro::nlerp(a[i], b[i], t[i]);
+#if GYRO_BATCH_X86_LEVEL < 2
+    if constexpr (std::is_same_v<T, double>) {
+        sse2_double::nlerp(
+            a, b, [t](std::size_t i) { return t[i]; }, out, n);
+    } else
+#endif
+    {
+        constexpr std::size_t per = std::size_t(aos<T>::lanes) / 4;
+        const std::size_t whole = n - n % per;
+        std::size_t i = 0;
+        for (; i < whole; i += per)
+            nlerp_block(a + i, b + i, spread_t(t + i), out + i);
+        for (; i < n; ++i)
+            out[i] = gyro::nlerp(a[i], b[i], t[i]);
+    }
 }
 
 // ---- slerp: one register per component, in double ----------------------------------------------
