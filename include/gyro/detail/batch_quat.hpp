@@ -81,7 +81,8 @@ inline void slerp_scalar(const quat<T>* a, const quat<T>* b, const T* t, quat<T>
 } // namespace gyro::detail
 
 // ---- SIMD paths: GCC/clang vector extensions on x86 ---------------------------------------------
-#if defined(GYRO_BATCH_X86_LEVEL) && defined(__GNUC__) && defined(__has_builtin)
+// (Not under CUDA's front end: nvcc parses the host code itself and lacks these builtins.)
+#if defined(GYRO_BATCH_X86_LEVEL) && defined(__GNUC__) && defined(__has_builtin) && !defined(__CUDACC__)
 #if __has_builtin(__builtin_shufflevector) && __has_builtin(__builtin_convertvector)
 #define GYRO_DETAIL_BATCH_VEXT 1
 #endif
