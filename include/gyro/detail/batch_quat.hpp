@@ -82,7 +82,8 @@ inline void slerp_scalar(const quat<T>* a, const quat<T>* b, const T* t, quat<T>
 
 // ---- SIMD paths: GCC/clang vector extensions on x86 ---------------------------------------------
 // (Not under CUDA's front end: nvcc parses the host code itself and lacks these builtins.)
-#if defined(GYRO_BATCH_X86_LEVEL) && defined(__GNUC__) && defined(__has_builtin) && !defined(__CUDACC__)
+#if defined(GYRO_BATCH_X86_LEVEL) && defined(__GNUC__) && defined(__has_builtin) &&                \
+    !defined(__CUDACC__)
 #if __has_builtin(__builtin_shufflevector) && __has_builtin(__builtin_convertvector)
 #define GYRO_DETAIL_BATCH_VEXT 1
 #endif
@@ -105,14 +106,14 @@ inline constexpr int bytes = 16;
 template <class T> struct aos;
 template <> struct aos<float> {
     static constexpr int lanes = bytes / 4;
-    typedef float v __attribute__((vector_size(bytes)));
-    typedef std::int32_t m __attribute__((vector_size(bytes)));
+    using v = float __attribute__((vector_size(bytes)));
+    using m = std::int32_t __attribute__((vector_size(bytes)));
 };
 #if GYRO_BATCH_X86_LEVEL >= 2
 template <> struct aos<double> {
     static constexpr int lanes = bytes / 8;
-    typedef double v __attribute__((vector_size(bytes)));
-    typedef std::int64_t m __attribute__((vector_size(bytes)));
+    using v = double __attribute__((vector_size(bytes)));
+    using m = std::int64_t __attribute__((vector_size(bytes)));
 };
 template <class T>
 inline constexpr bool aos_simd_v = std::is_same_v<T, float> || std::is_same_v<T, double>;
@@ -402,11 +403,11 @@ inline void nlerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out,
 template <class T>
 inline constexpr bool soa_simd_v = std::is_same_v<T, float> || std::is_same_v<T, double>;
 inline constexpr int soa_lanes = bytes / 8;
-typedef double dv __attribute__((vector_size(bytes)));
-typedef std::int64_t dm __attribute__((vector_size(bytes)));
-typedef std::int32_t iv __attribute__((vector_size(bytes / 2)));
-typedef float fv __attribute__((vector_size(bytes)));
-typedef float hv __attribute__((vector_size(bytes / 2)));
+using dv = double __attribute__((vector_size(bytes)));
+using dm = std::int64_t __attribute__((vector_size(bytes)));
+using iv = std::int32_t __attribute__((vector_size(bytes / 2)));
+using fv = float __attribute__((vector_size(bytes)));
+using hv = float __attribute__((vector_size(bytes / 2)));
 
 GYRO_FORCEINLINE dv select(dm mask, dv a, dv b) noexcept { // mask ? a : b, lane by lane
     dm ai, bi;
@@ -436,7 +437,7 @@ GYRO_FORCEINLINE dv sqrt_d(dv x) noexcept {
 // through int32, exact there); NaN lanes give 0 (their results are NaN through other terms).
 GYRO_FORCEINLINE dv round_lanes(dv x) noexcept {
     const dv h = select(x < 0.0, x - 0.5, x + 0.5);
-    const dv clean = select(h == h, h, splat(0.0));
+    const dv clean = select(h <= 134217729.0, h, splat(0.0)); // false only for NaN (|h| ≤ 2²⁷ + ½)
     return __builtin_convertvector(__builtin_convertvector(clean, iv), dv);
 }
 // sin_ratio_kernel() of interpolate.hpp on every lane.
@@ -480,7 +481,7 @@ struct float_block {
 };
 GYRO_FORCEINLINE float_block load_block(const quat<float>* q) noexcept {
     constexpr auto idx = std::make_index_sequence<std::size_t(soa_lanes)>{};
-    float_block r;
+    float_block r{};
     std::memcpy(&r.lo, static_cast<const void*>(q), sizeof r.lo);
     std::memcpy(&r.hi, static_cast<const void*>(q + soa_lanes / 2), sizeof r.hi);
     r.wide.x = gather_component<0>(r.lo, r.hi, idx);
@@ -495,7 +496,7 @@ GYRO_FORCEINLINE soa_block load_block(const quat<double>* q) noexcept {
     for (int k = 0; k < L; ++k) {
         c[0][k] = q[k].x, c[1][k] = q[k].y, c[2][k] = q[k].z, c[3][k] = q[k].w;
     }
-    soa_block r;
+    soa_block r{};
     std::memcpy(&r.x, c[0], sizeof(dv));
     std::memcpy(&r.y, c[1], sizeof(dv));
     std::memcpy(&r.z, c[2], sizeof(dv));
@@ -598,7 +599,7 @@ GYRO_FORCEINLINE void slerp_block(const quat<T>* a_, const quat<T>* b_, dv t,
                                   quat<T>* out) noexcept {
     const bool long_set = std::is_same_v<T, double>;
     const auto la = load_block(a_), lb = load_block(b_);
-    soa_block a, b;
+    soa_block a{}, b{};
     if constexpr (std::is_same_v<T, float>) {
         a = la.wide;
         b = lb.wide;
