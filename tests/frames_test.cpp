@@ -10,6 +10,7 @@
 #include <gyro/rigid.hpp>
 #include <gyro/rotation_matrix.hpp>
 
+#include "support/contraction.hpp"
 #include "support/compare.hpp"
 #include "support/reference.hpp"
 #include "support/samples.hpp"
@@ -386,10 +387,11 @@ TYPED_TEST(Frames, look_rotation_lh_is_unitys_look_rotation) {
         const vec3<T> f = random_vec<T>(g), up = random_vec<T>(g);
         const quat<T> v = gyro::view_rotation_lh(f, up);
         EXPECT_LE(max_abs_diff(rotate(v, gyro::normalize(f)), vec3<T>{0, 0, 1}), tol<T>(8));
-        // A left-handed look-at is the right-handed one turned half about its up axis.
+        // A left-handed look-at is the right-handed one turned half about its up axis: the same
+        // bits, unless the compiler fuses multiply-adds differently in the two (then a rounding).
         EXPECT_LE(distance(gyro::look_rotation_lh(f, up),
                            gyro::look_rotation(f, up) * quat<T>::from_wxyz(0, 0, 1, 0)),
-                  T(0));
+                  gyro_test::fp_contraction ? tol<T>(4) : T(0));
     }
 }
 

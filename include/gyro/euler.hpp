@@ -31,7 +31,10 @@
 // rounded once, in both directions: evaluated in float, the round trips quat → angles → quat and
 // mat3 → angles → mat3 reach or pass their 4ε / 3ε targets; only with both directions widened do
 // they keep a margin below them (docs/euler.md has the figures). The price is the double-precision
-// sin/cos/atan2, which cost more than their float versions (docs/euler.md).
+// sin/cos, which cost more than their float versions (docs/euler.md); the atan2 of the float
+// conversions to angles is a branch-free polynomial in double (detail::atan2_for_float: within a
+// few double ulps, invisible after the rounding to float) instead of libm's. Double keeps libm's
+// atan2: the polynomial's extra ulp would use up the 2ε middle-angle target.
 // Matrix → angles reads the entries directly (atan2 of entries and of row/column hypotenuses, the
 // last angle from a 2×2 block rotated by the first): fewer roundings than going through Shepperd's
 // quaternion, so a wider margin below the round-trip target (docs/euler.md).
@@ -206,6 +209,18 @@ template <class T> GYRO_HD constexpr T negate_if(bool odd, T x) noexcept { retur
 template <class T> GYRO_HD GYRO_CONSTEXPR_MATH T arg_of(T re, T im) noexcept {
     return detail::atan2(im + T(0), re);
 }
+// atan2 in the working precision W; Narrow: W is double for a float result, and the polynomial
+// atan2_for_float (scalar.hpp) replaces libm's, at a fraction of its cost and without a visible
+// difference after the rounding to float.
+template <bool Narrow, class W> GYRO_HD GYRO_CONSTEXPR_MATH W atan2_w(W y, W x) noexcept {
+    if constexpr (Narrow)
+        return atan2_for_float(y, x);
+    else
+        return detail::atan2(y, x);
+}
+template <bool Narrow, class W> GYRO_HD GYRO_CONSTEXPR_MATH W arg_of_w(W re, W im) noexcept {
+    return atan2_w<Narrow>(im + W(0), re);
+}
 // hypot without spurious overflow or underflow.
 template <class T> GYRO_HD GYRO_CONSTEXPR_MATH T hypot2(T a, T b) noexcept {
     return length(vec2<T>{a, b});
@@ -319,7 +334,9 @@ GYRO_HD constexpr half_angle_pairs<T> pairs_of(euler_layout L, quat<T> q) noexce
 }
 
 // Euler angles in layout order for q (any non-zero scale, for the scale-invariant formulas below).
-template <class T>
+// Narrow: the result is rounded to float afterwards (T is double, the float path's working
+// precision): the polynomial atan2.
+template <class T, bool Narrow = false>
 GYRO_HD GYRO_CONSTEXPR_MATH euler_result<T> quat_to_euler(euler_layout L, quat<T> q) noexcept {
     const half_angle_pairs<T> h = pairs_of(L, q);
     const T kept = hypot2(h.w, h.a), lost = hypot2(h.b, h.c);
@@ -331,13 +348,13 @@ GYRO_HD GYRO_CONSTEXPR_MATH euler_result<T> quat_to_euler(euler_layout L, quat<T
     const T kl = is_safe_square_sum(kk * ll) ? detail::sqrt(kk * ll) : kept * lost;
     T p1{0};
     if (L.proper) {
-        p1 = detail::atan2(T(2) * kl, kk - ll); // sin β = 2·kept·lost, cos β = kept² − lost²
+        p1 = atan2_w<Narrow>(T(2) * kl, kk - ll); // sin β = 2·kept·lost, cos β = kept² − lost²
     } else {
         // sin β = 2(w q_j + parity·q_i q_k), cos β = sin β' = kept·lost (both times |q|²): no π/2
         // offset to round (2·atan2(lost, kept) − π/2 is biased upwards on average, docs/euler.md).
         const T v[3] = {q.x, q.y, q.z};
         const T sin_p1 = T(2) * (q.w * v[L.j] + negate_if(L.odd, v[L.i] * v[L.k]));
-        p1 = arg_of(kl, sin_p1);
+        p1 = arg_of_w<Narrow>(kl, sin_p1);
     }
     const T tiny = gimbal_lock_ratio<T>();
     T p0{0}, p2{0};
@@ -357,14 +374,14 @@ GYRO_HD GYRO_CONSTEXPR_MATH euler_result<T> quat_to_euler(euler_layout L, quat<T
         const T x = lost_gone ? h.w : h.b, y = lost_gone ? h.a : ec;
         const T re = (x - y) * (x + y), im = T(2) * x * y; // (x + i y)², argument 2θ±
         const bool negate = lost_gone == flip2;            // p2 = ±2θ± when p0 = 0
-        p0 = L.reversed ? T(0) : arg_of(re, im);
-        p2 = L.reversed ? arg_of(re, negate ? -im : im) : T(0);
+        p0 = L.reversed ? T(0) : arg_of_w<Narrow>(re, im);
+        p2 = L.reversed ? arg_of_w<Narrow>(re, negate ? -im : im) : T(0);
     } else {
         // p0 = θ+ + θ− and p2' = θ+ − θ− as the arguments of (w + i a)(b ± i ec): one atan2 each,
         // no sum of two rounded angles, no 2π wrap.
-        p0 = arg_of(h.w * h.b - h.a * ec, h.w * ec + h.a * h.b);
+        p0 = arg_of_w<Narrow>(h.w * h.b - h.a * ec, h.w * ec + h.a * h.b);
         const T im2 = h.a * h.b - h.w * ec;
-        p2 = arg_of(h.w * h.b + h.a * ec, flip2 ? -im2 : im2);
+        p2 = arg_of_w<Narrow>(h.w * h.b + h.a * ec, flip2 ? -im2 : im2);
     }
     return {p0, p1, p2};
 }
@@ -374,7 +391,7 @@ GYRO_HD GYRO_CONSTEXPR_MATH euler_result<T> quat_to_euler(euler_layout L, quat<T
 // sine or cosine and of the mean of the two hypotenuses (a row and a column) that both equal the
 // other, and p2 from the 2×2 block of R_x(−p0)·n, which stays well conditioned at every distance
 // from gimbal lock (the error of p0 there is compensated, not amplified).
-template <class T>
+template <class T, bool Narrow = false>
 GYRO_HD GYRO_CONSTEXPR_MATH euler_result<T> matrix_to_euler(euler_layout L,
                                                             const mat3<T>& m) noexcept {
     const int idx[3] = {L.i, L.j, L.k};
@@ -392,34 +409,35 @@ GYRO_HD GYRO_CONSTEXPR_MATH euler_result<T> matrix_to_euler(euler_layout L,
     if (L.proper) {
         // x-y-x: n00 = c1, (n10, n20) = s1·(s0, −c0), (n01, n02) = s1·(s2, c2).
         const T col = hypot2(n[1][0], n[2][0]), row = hypot2(n[0][1], n[0][2]);
-        p1 = detail::atan2((col + row) / T(2), n[0][0]);
+        p1 = atan2_w<Narrow>((col + row) / T(2), n[0][0]);
         if (col <= detail::abs(n[0][0]) * tiny) {
             // Gimbal lock: n = R_x(p0 ± p2)·R_y(0 or π), so (n11, n21) = (cos, sin)(p0 ± p2) and
             // (n11, −n12) = (cos, sin)(p2) when p0 = 0.
-            p0 = L.reversed ? T(0) : arg_of(n[1][1], n[2][1]);
-            p2 = L.reversed ? arg_of(n[1][1], -n[1][2]) : T(0);
+            p0 = L.reversed ? T(0) : arg_of_w<Narrow>(n[1][1], n[2][1]);
+            p2 = L.reversed ? arg_of_w<Narrow>(n[1][1], -n[1][2]) : T(0);
         } else {
-            p0 = arg_of(-n[2][0], n[1][0]);
+            p0 = arg_of_w<Narrow>(-n[2][0], n[1][0]);
             const T c0 = detail::cos(p0), s0 = detail::sin(p0);
             // R_x(−p0)·n = R_y(p1)·R_x(p2), whose row 1 is (0, c2, −s2).
-            p2 = arg_of(c0 * n[1][1] + s0 * n[2][1], -(c0 * n[1][2] + s0 * n[2][2]));
+            p2 = arg_of_w<Narrow>(c0 * n[1][1] + s0 * n[2][1], -(c0 * n[1][2] + s0 * n[2][2]));
         }
     } else {
         // x-y-z (third angle q2 = parity·p2): n02 = s1, (n12, n22) = c1·(−s0, c0),
         // (n00, n01) = c1·(c2, −s2).
         const bool odd = L.odd;
         const T col = hypot2(n[1][2], n[2][2]), row = hypot2(n[0][0], n[0][1]);
-        p1 = arg_of((col + row) / T(2), n[0][2]);
+        p1 = arg_of_w<Narrow>((col + row) / T(2), n[0][2]);
         if (col <= detail::abs(n[0][2]) * tiny) {
             // Gimbal lock: n = R_x(p0 ± q2)·R_y(±π/2), so (n11, n21) = (cos, sin)(p0 ± q2) and
             // (n11, n10) = (cos, sin)(q2) when p0 = 0.
-            p0 = L.reversed ? T(0) : arg_of(n[1][1], n[2][1]);
-            p2 = L.reversed ? arg_of(n[1][1], negate_if(odd, n[1][0])) : T(0);
+            p0 = L.reversed ? T(0) : arg_of_w<Narrow>(n[1][1], n[2][1]);
+            p2 = L.reversed ? arg_of_w<Narrow>(n[1][1], negate_if(odd, n[1][0])) : T(0);
         } else {
-            p0 = arg_of(n[2][2], -n[1][2]);
+            p0 = arg_of_w<Narrow>(n[2][2], -n[1][2]);
             const T c0 = detail::cos(p0), s0 = detail::sin(p0);
             // R_x(−p0)·n = R_y(p1)·R_z(q2), whose row 1 is (s2, c2, 0).
-            p2 = arg_of(c0 * n[1][1] + s0 * n[2][1], negate_if(odd, c0 * n[1][0] + s0 * n[2][0]));
+            p2 = arg_of_w<Narrow>(c0 * n[1][1] + s0 * n[2][1],
+                                  negate_if(odd, c0 * n[1][0] + s0 * n[2][0]));
         }
     }
     return {p0, p1, p2};
@@ -475,7 +493,7 @@ template <class W, class T> GYRO_HD GYRO_CONSTEXPR_MATH quat<W> working_quat(qua
 template <class T>
 GYRO_HD GYRO_CONSTEXPR_MATH euler_angles<T> to_euler_in(euler_layout L, quat<T> q) noexcept {
     using W = wider_t<T>;
-    const euler_result<W> r = quat_to_euler(L, working_quat<W>(q));
+    const euler_result<W> r = quat_to_euler<W, !std::is_same_v<W, T>>(L, working_quat<W>(q));
     return from_layout(
         L, euler_result<T>{static_cast<T>(r.p0), static_cast<T>(r.p1), static_cast<T>(r.p2)});
 }
@@ -487,7 +505,7 @@ GYRO_HD GYRO_CONSTEXPR_MATH euler_angles<T> to_euler_in(euler_layout L, const ma
     mat3<W> w;
     for (int n = 0; n < 9; ++n)
         w.e[n] = static_cast<W>(m.e[n]);
-    const euler_result<W> r = matrix_to_euler(L, w);
+    const euler_result<W> r = matrix_to_euler<W, !std::is_same_v<W, T>>(L, w);
     return from_layout(
         L, euler_result<T>{static_cast<T>(r.p0), static_cast<T>(r.p1), static_cast<T>(r.p2)});
 }

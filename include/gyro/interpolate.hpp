@@ -45,30 +45,7 @@ namespace detail {
 template <class T>
 inline constexpr bool has_slerp_kernel_v = std::is_same_v<T, float> || std::is_same_v<T, double>;
 
-/// atan(z) for |z| ≤ tan(π/8) ≈ 0.4142: z + z·u·P(u), u = z², P in Estrin's form (shorter
-/// dependency chains than Horner's). Relative error 2^-30.5 (short set) and 2^-59.4 (long) before
-/// rounding.
-/// D is double or a SIMD vector of doubles (the batch slerp of batch.hpp evaluates the same
-/// polynomials on whole registers). Always inlined: an out-of-line copy for a vector type could be
-/// shared between translation units built for different instruction sets.
-template <class D> GYRO_HD GYRO_FORCEINLINE constexpr D atan_kernel(D z, bool long_set) noexcept {
-    const D u = z * z, u2 = u * u, u4 = u2 * u2;
-    if (long_set) {
-        const D c01 = -0.3333333333333319616 + 0.1999999999995324621 * u;
-        const D c23 = -0.1428571428016645725 + 0.1111111078215027582 * u;
-        const D c45 = -0.09090897725126517094 + 0.07692059715358614473 * u;
-        const D c67 = -0.06663099181698070538 + 0.05847859121883165957 * u;
-        const D c89 = -0.05039189779502351841 + 0.03806212427824549331 * u;
-        const double c10 = -0.01790502318549713579;
-        const D lo = c01 + c23 * u2, mid = c45 + c67 * u2, hi = c89 + c10 * u2;
-        const D p = (lo + mid * u4) + hi * (u4 * u4);
-        return z + z * (u * p);
-    }
-    const D c01 = -0.3333331518799089477 + 0.1999847148390087870 * u;
-    const D c23 = -0.1424353282426969199 + 0.1059381027571204904 * u;
-    const D p = (c01 + c23 * u2) - 0.06078213407247004140 * u4;
-    return z + z * (u * p);
-}
+/// atan_kernel(z, long_set): scalar.hpp (shared with the Euler conversions).
 /// sin(x)/x for |x| ≤ π/2, as a function of u = x²: 1 + u·Q(u), Q in Estrin's form. Relative error
 /// 2^-35.3 (short set) and 2^-61.6 (long) before rounding.
 /// D as for atan_kernel.

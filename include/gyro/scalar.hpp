@@ -127,6 +127,55 @@ template <class T> GYRO_HD GYRO_CONSTEXPR_MATH bool signbit(T x) noexcept {
     return signbit(x);
 }
 
+// ---- polynomial atan for float results ----------------------------------------------------------
+// The minimax polynomials were fitted for gyro (Lawson's iteration for the weighted minimax
+// problem, 50 digits); the "short" set is accurate to 2^-30 (enough for a float result), the "long"
+// set to 2^-59. slerp (interpolate.hpp) and the float Euler conversions (euler.hpp) use them.
+/// atan(z) for |z| ≤ tan(π/8) ≈ 0.4142: z + z·u·P(u), u = z², P in Estrin's form (shorter
+/// dependency chains than Horner's). Relative error 2^-30.5 (short set) and 2^-59.4 (long) before
+/// rounding.
+/// D is double or a SIMD vector of doubles (the batch slerp of batch.hpp evaluates the same
+/// polynomials on whole registers). Always inlined: an out-of-line copy for a vector type could be
+/// shared between translation units built for different instruction sets.
+template <class D> GYRO_HD GYRO_FORCEINLINE constexpr D atan_kernel(D z, bool long_set) noexcept {
+    const D u = z * z, u2 = u * u, u4 = u2 * u2;
+    if (long_set) {
+        const D c01 = -0.3333333333333319616 + 0.1999999999995324621 * u;
+        const D c23 = -0.1428571428016645725 + 0.1111111078215027582 * u;
+        const D c45 = -0.09090897725126517094 + 0.07692059715358614473 * u;
+        const D c67 = -0.06663099181698070538 + 0.05847859121883165957 * u;
+        const D c89 = -0.05039189779502351841 + 0.03806212427824549331 * u;
+        const double c10 = -0.01790502318549713579;
+        const D lo = c01 + c23 * u2, mid = c45 + c67 * u2, hi = c89 + c10 * u2;
+        const D p = (lo + mid * u4) + hi * (u4 * u4);
+        return z + z * (u * p);
+    }
+    const D c01 = -0.3333331518799089477 + 0.1999847148390087870 * u;
+    const D c23 = -0.1424353282426969199 + 0.1059381027571204904 * u;
+    const D p = (c01 + c23 * u2) - 0.06078213407247004140 * u4;
+    return z + z * (u * p);
+}
+/// atan2(y, x) in double for a result that is rounded to float afterwards (the float Euler
+/// conversions, which work in double): the octant by comparisons, then π/4 + atan((n − d)/(n + d))
+/// or atan(n/d) (n ≤ d the smaller and larger of |x|, |y|) by atan_kernel's long set, without a
+/// branch. Within a few double ulps of atan2 — far below half a float ulp, so the float result is
+/// the one libm's atan2 would give, up to the rare double rounding — at a fraction of its cost.
+/// The signs of zero as atan2: (±0, +0) → ±0, (±0, −0) → ±π; NaN gives NaN. For finite
+/// arguments (two infinities give NaN, not ±π/4).
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH double atan2_for_float(double y, double x) noexcept {
+    const double ax = abs(x), ay = abs(y);
+    const bool swap = ay > ax;
+    const double n = swap ? ax : ay, d = swap ? ay : ax;
+    const bool big = n > 0.414213562373095048801688724209698079 * d; // tan(π/8)
+    const double z_small = d > 0.0 ? n / d : n * d; // 0 for (0, 0), NaN for a NaN d
+    const double z_big = (n - d) / (n + d);
+    double a = (big ? 0.785398163397448309615660845819875721 : 0.0) +
+               atan_kernel(big ? z_big : z_small, true);
+    a = swap ? 1.57079632679489661923132169163975144 - a : a;
+    a = signbit(x) ? 3.14159265358979323846264338327950288 - a : a;
+    return signbit(y) ? -a : a;
+}
+
 // numeric_limits values as variables: CUDA device code may read a constexpr variable, but calling
 // numeric_limits' (host) member functions from it needs --expt-relaxed-constexpr.
 template <class T> inline constexpr T epsilon_v = std::numeric_limits<T>::epsilon();
