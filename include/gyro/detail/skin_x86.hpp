@@ -1,0 +1,545 @@
+// gyro/detail/skin_x86.hpp — the x86 SIMD paths of skin.hpp (internal): SSE2, AVX2 (+FMA when the
+// target has it) or AVX-512F, chosen at compile time from the target macros like batch.hpp's
+// (GYRO_BATCH_SCALAR skips this header, GYRO_BATCH_NO_AVX512 stops at AVX2).
+//
+// Linear blend skinning, one vertex at a time (independent vertices overlap in the out-of-order
+// core):
+// - AVX-512, float: a whole mat4 is one register, so the blend Σ wₖ·Mₖ is one multiply and three
+//   multiply-adds; A·(p, 1) is one multiply by (px px px px py … 1 1 1 1) and a sum of the four
+//   128-bit lanes (each lane one column). Four vertices per step share the lane sums (a 4×4
+//   transpose of 128-bit lanes) and the stores. Normals: the three cofactor columns are cross
+//   products of lane-rotated copies of the blended matrix, in the same registers.
+// - Otherwise: one matrix column per register (float: 4 lanes of 128 bits; double: 256 bits, or
+//   two 128-bit halves with SSE2), 16 multiply-adds for the blend, three for the position, the
+//   cofactor columns as cross products of lane-rotated columns.
+// Dual-quaternion skinning, W vertices at a time (structure of arrays: W = the register's lanes,
+// with AVX-512 the AVX2 registers): each joint slot's W dual quaternions and the W weight
+// quadruples are transposed into 8 + 4 registers (4×4 transposes), then the hemisphere signs,
+// the blend, the rotation matrix, the translation and both transforms are plain lane-wise
+// arithmetic; positions and normals go through batch_x86.hpp's split/merge of interleaved x y z.
+// Tails (fewer than W vertices left) run the same block on local copies padded with the last
+// vertex, so nothing beyond the arrays is read or written and every vertex gets the same
+// arithmetic wherever it sits.
+//
+// Includes: batch_x86.hpp (and through it the intrinsics headers), ../dual_quat.hpp,
+// ../mat4.hpp, <cstddef>, <type_traits>.
+#pragma once
+
+#include "../dual_quat.hpp"
+#include "../mat4.hpp"
+#include "batch_x86.hpp"
+
+#include <cstddef>
+#include <type_traits>
+
+#if defined(GYRO_BATCH_X86_LEVEL)
+#define GYRO_SKIN_HAVE_SIMD 1
+
+namespace gyro::detail::simd {
+inline namespace GYRO_BATCH_ISA_NS { // see batch_isa.hpp
+
+// ---- one 4-vector (a matrix column) per register -----------------------------------------------
+// Each C has: scalar, reg, load (4 scalars), set1, mul, add, fmadd(a, b, c) = a·b + c,
+// fmsub(a, b, c) = a·b − c, yzx (lanes x y z w → y z x w), sum3 (x + y + z in every lane),
+// sqrt, div, store3 (x y z; `four`: may write a fourth scalar, which belongs to the next vertex).
+
+struct col_f32 {
+    using scalar = float;
+    using reg = __m128;
+    static reg load(const float* p) noexcept { return _mm_loadu_ps(p); }
+    static reg set1(float s) noexcept { return _mm_set1_ps(s); }
+    static reg mul(reg a, reg b) noexcept { return _mm_mul_ps(a, b); }
+    static reg add(reg a, reg b) noexcept { return _mm_add_ps(a, b); }
+#if defined(__FMA__)
+    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm_fmadd_ps(a, b, c); }
+    static reg fmsub(reg a, reg b, reg c) noexcept { return _mm_fmsub_ps(a, b, c); }
+#else
+    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm_add_ps(_mm_mul_ps(a, b), c); }
+    static reg fmsub(reg a, reg b, reg c) noexcept { return _mm_sub_ps(_mm_mul_ps(a, b), c); }
+#endif
+    static reg yzx(reg a) noexcept { return _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1)); }
+    static reg sum3(reg a) noexcept {
+        const reg s = _mm_add_ss(_mm_add_ss(a, _mm_shuffle_ps(a, a, _MM_SHUFFLE(1, 1, 1, 1))),
+                                 _mm_movehl_ps(a, a));
+        return _mm_shuffle_ps(s, s, 0);
+    }
+    static reg sqrt(reg a) noexcept { return _mm_sqrt_ps(a); }
+    static reg div(reg a, reg b) noexcept { return _mm_div_ps(a, b); }
+    static void store3(float* p, reg v, bool four) noexcept {
+        if (four) {
+            _mm_storeu_ps(p, v);
+        } else {
+            _mm_storel_pi(reinterpret_cast<__m64*>(p), v);
+            _mm_store_ss(p + 2, _mm_movehl_ps(v, v));
+        }
+    }
+};
+
+#if GYRO_BATCH_X86_LEVEL >= 2
+struct col_f64 {
+    using scalar = double;
+    using reg = __m256d;
+    static reg load(const double* p) noexcept { return _mm256_loadu_pd(p); }
+    static reg set1(double s) noexcept { return _mm256_set1_pd(s); }
+    static reg mul(reg a, reg b) noexcept { return _mm256_mul_pd(a, b); }
+    static reg add(reg a, reg b) noexcept { return _mm256_add_pd(a, b); }
+#if defined(__FMA__)
+    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm256_fmadd_pd(a, b, c); }
+    static reg fmsub(reg a, reg b, reg c) noexcept { return _mm256_fmsub_pd(a, b, c); }
+#else
+    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm256_add_pd(_mm256_mul_pd(a, b), c); }
+    static reg fmsub(reg a, reg b, reg c) noexcept { return _mm256_sub_pd(_mm256_mul_pd(a, b), c); }
+#endif
+    static reg yzx(reg a) noexcept { return _mm256_permute4x64_pd(a, _MM_SHUFFLE(3, 0, 2, 1)); }
+    static reg sum3(reg a) noexcept {
+        const __m128d lo = _mm256_castpd256_pd128(a), hi = _mm256_extractf128_pd(a, 1);
+        const __m128d s = _mm_add_sd(_mm_add_sd(lo, _mm_unpackhi_pd(lo, lo)), hi);
+        return _mm256_broadcastsd_pd(s);
+    }
+    static reg sqrt(reg a) noexcept { return _mm256_sqrt_pd(a); }
+    static reg div(reg a, reg b) noexcept { return _mm256_div_pd(a, b); }
+    static void store3(double* p, reg v, bool) noexcept {
+        _mm_storeu_pd(p, _mm256_castpd256_pd128(v));
+        _mm_store_sd(p + 2, _mm256_extractf128_pd(v, 1));
+    }
+};
+#else
+struct col_f64 {
+    using scalar = double;
+    struct reg {
+        __m128d xy, zw;
+    };
+    static reg load(const double* p) noexcept { return {_mm_loadu_pd(p), _mm_loadu_pd(p + 2)}; }
+    static reg set1(double s) noexcept { return {_mm_set1_pd(s), _mm_set1_pd(s)}; }
+    static reg mul(reg a, reg b) noexcept {
+        return {_mm_mul_pd(a.xy, b.xy), _mm_mul_pd(a.zw, b.zw)};
+    }
+    static reg add(reg a, reg b) noexcept {
+        return {_mm_add_pd(a.xy, b.xy), _mm_add_pd(a.zw, b.zw)};
+    }
+    static reg fmadd(reg a, reg b, reg c) noexcept { return add(mul(a, b), c); }
+    static reg fmsub(reg a, reg b, reg c) noexcept {
+        const reg m = mul(a, b);
+        return {_mm_sub_pd(m.xy, c.xy), _mm_sub_pd(m.zw, c.zw)};
+    }
+    static reg yzx(reg a) noexcept {
+        return {_mm_shuffle_pd(a.xy, a.zw, 1), _mm_shuffle_pd(a.xy, a.zw, 2)}; // y z, x w
+    }
+    static reg sum3(reg a) noexcept {
+        __m128d s = _mm_add_sd(_mm_add_sd(a.xy, _mm_unpackhi_pd(a.xy, a.xy)), a.zw);
+        s = _mm_unpacklo_pd(s, s);
+        return {s, s};
+    }
+    static reg sqrt(reg a) noexcept { return {_mm_sqrt_pd(a.xy), _mm_sqrt_pd(a.zw)}; }
+    static reg div(reg a, reg b) noexcept {
+        return {_mm_div_pd(a.xy, b.xy), _mm_div_pd(a.zw, b.zw)};
+    }
+    static void store3(double* p, reg v, bool) noexcept {
+        _mm_storeu_pd(p, v.xy);
+        _mm_store_sd(p + 2, v.zw);
+    }
+};
+#endif
+
+template <class T> struct col_of;
+template <> struct col_of<float> { using type = col_f32; };
+template <> struct col_of<double> { using type = col_f64; };
+
+/// cof(A)·n / ‖cof(A)·n‖ for the columns c0, c1, c2 of A: the cofactor columns c1 × c2, c2 × c0,
+/// c0 × c1 as u = a·yzx(b) − yzx(a)·b (cross(a, b) = yzx(u)), summed with n's weights before the
+/// one yzx. The fourth lane holds rubbish and is never stored.
+template <class C>
+inline typename C::reg unit_cofactor_normal(typename C::reg c0, typename C::reg c1,
+                                            typename C::reg c2,
+                                            const typename C::scalar* n) noexcept {
+    using reg = typename C::reg;
+    const reg r0 = C::yzx(c0), r1 = C::yzx(c1), r2 = C::yzx(c2);
+    const reg u12 = C::fmsub(c1, r2, C::mul(r1, c2));
+    const reg u20 = C::fmsub(c2, r0, C::mul(r2, c0));
+    const reg u01 = C::fmsub(c0, r1, C::mul(r0, c1));
+    const reg m = C::yzx(
+        C::fmadd(u01, C::set1(n[2]), C::fmadd(u20, C::set1(n[1]), C::mul(u12, C::set1(n[0])))));
+    return C::mul(m, C::div(C::set1(typename C::scalar(1)), C::sqrt(C::sum3(C::mul(m, m)))));
+}
+
+template <class C, bool Normals, class Index>
+inline void skin_linear_columns(const mat4<typename C::scalar>* mats, const Index* joints4,
+                                const typename C::scalar* weights4, std::size_t n,
+                                const typename C::scalar* pos, typename C::scalar* out,
+                                const typename C::scalar* nrm,
+                                typename C::scalar* out_nrm) noexcept {
+    using T = typename C::scalar;
+    using reg = typename C::reg;
+    for (std::size_t v = 0; v < n; ++v) {
+        const Index* j = joints4 + 4 * v;
+        const T* w = weights4 + 4 * v;
+        const T* m0 = mats[static_cast<std::size_t>(j[0])].e;
+        const T* m1 = mats[static_cast<std::size_t>(j[1])].e;
+        const T* m2 = mats[static_cast<std::size_t>(j[2])].e;
+        const T* m3 = mats[static_cast<std::size_t>(j[3])].e;
+        const reg w0 = C::set1(w[0]), w1 = C::set1(w[1]), w2 = C::set1(w[2]), w3 = C::set1(w[3]);
+        reg c[4];
+        for (int i = 0; i < 4; ++i)
+            c[i] = C::fmadd(
+                w3, C::load(m3 + 4 * i),
+                C::fmadd(w2, C::load(m2 + 4 * i),
+                         C::fmadd(w1, C::load(m1 + 4 * i), C::mul(w0, C::load(m0 + 4 * i)))));
+        const T* p = pos + 3 * v;
+        const reg r = C::fmadd(c[2], C::set1(p[2]),
+                               C::fmadd(c[1], C::set1(p[1]), C::fmadd(c[0], C::set1(p[0]), c[3])));
+        const bool four = v + 1 < n;
+        C::store3(out + 3 * v, r, four);
+        if constexpr (Normals)
+            C::store3(out_nrm + 3 * v, unit_cofactor_normal<C>(c[0], c[1], c[2], nrm + 3 * v),
+                      four);
+    }
+}
+
+#if GYRO_BATCH_X86_LEVEL >= 3
+// AVX-512, float: one register per matrix (see the header comment), four vertices per step.
+struct lbs_avx512_f32 {
+    // The masked forms with an explicit source: GCC warns (-Wmaybe-uninitialized) about the
+    // undefined source of the plain intrinsics. Same instructions.
+    template <int Imm> static __m512 lanes(__m512 a, __m512 b) noexcept {
+        return _mm512_mask_shuffle_f32x4(a, __mmask16(0xFFFF), a, b, Imm);
+    }
+    static __m512 yzx(__m512 a) noexcept {
+        return _mm512_mask_permute_ps(a, __mmask16(0xFFFF), a, _MM_SHUFFLE(3, 0, 2, 1));
+    }
+    static __m512 perm(__m512i i, __m512 a) noexcept {
+        return _mm512_mask_permutexvar_ps(a, __mmask16(0xFFFF), i, a);
+    }
+    // (px px px px py py py py pz pz pz pz 1 1 1 1) of vertex k of a block: lanes 3k, 3k+1, 3k+2
+    // of the loaded positions, 16 (the first lane of `ones`) for the 1s.
+    static __m512i spread_index(int k) noexcept {
+        const int a = 3 * k;
+        return _mm512_setr_epi32(a, a, a, a, a + 1, a + 1, a + 1, a + 1, a + 2, a + 2, a + 2, a + 2,
+                                 16, 16, 16, 16);
+    }
+    // Sums the four 128-bit lanes of each of a, b, c, d: lane k of the result is d's, c's, ...
+    static __m512 lane_sums(__m512 a, __m512 b, __m512 c, __m512 d) noexcept {
+        const __m512 ab = _mm512_add_ps(lanes<_MM_SHUFFLE(2, 0, 2, 0)>(a, b),
+                                        lanes<_MM_SHUFFLE(3, 1, 3, 1)>(a, b));
+        const __m512 cd = _mm512_add_ps(lanes<_MM_SHUFFLE(2, 0, 2, 0)>(c, d),
+                                        lanes<_MM_SHUFFLE(3, 1, 3, 1)>(c, d));
+        // ab = a01 a23 b01 b23, cd likewise: lane sums a b c d.
+        return _mm512_add_ps(lanes<_MM_SHUFFLE(2, 0, 2, 0)>(ab, cd),
+                             lanes<_MM_SHUFFLE(3, 1, 3, 1)>(ab, cd));
+    }
+    // Lanes x y z of the four 128-bit lanes packed into the first 12 lanes (Rot: the source lanes
+    // are y z x of a not yet rotated cross-product sum).
+    template <bool Rot> static __m512 pack3(__m512 v) noexcept {
+        const __m512i i =
+            Rot ? _mm512_setr_epi32(1, 2, 0, 5, 6, 4, 9, 10, 8, 13, 14, 12, 0, 0, 0, 0)
+                : _mm512_setr_epi32(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 0, 0, 0, 0);
+        return perm(i, v);
+    }
+    template <bool Normals, class Index>
+    static void block(const mat4<float>* mats, const Index* j, const float* w, const float* p,
+                      float* out, const float* nrm, float* out_nrm) noexcept {
+        const __m512 ones = _mm512_set1_ps(1.0f);
+        const __m512 pp = _mm512_maskz_loadu_ps(__mmask16(0x0FFF), p);
+        __m512 nn = _mm512_setzero_ps();
+        if constexpr (Normals) nn = _mm512_maskz_loadu_ps(__mmask16(0x0FFF), nrm);
+        __m512 pr[4], nr[4];
+        for (int k = 0; k < 4; ++k) {
+            const Index* jk = j + 4 * k;
+            const float* wk = w + 4 * k;
+            __m512 a = _mm512_mul_ps(_mm512_set1_ps(wk[0]),
+                                     _mm512_loadu_ps(mats[static_cast<std::size_t>(jk[0])].e));
+            a = _mm512_fmadd_ps(_mm512_set1_ps(wk[1]),
+                                _mm512_loadu_ps(mats[static_cast<std::size_t>(jk[1])].e), a);
+            a = _mm512_fmadd_ps(_mm512_set1_ps(wk[2]),
+                                _mm512_loadu_ps(mats[static_cast<std::size_t>(jk[2])].e), a);
+            a = _mm512_fmadd_ps(_mm512_set1_ps(wk[3]),
+                                _mm512_loadu_ps(mats[static_cast<std::size_t>(jk[3])].e), a);
+            pr[k] = _mm512_mul_ps(a, _mm512_permutex2var_ps(pp, spread_index(k), ones));
+            if constexpr (Normals) {
+                // b = c1 c2 c0 ·, c = c2 c0 c1 ·: b × c lane-wise = c1×c2, c2×c0, c0×c1.
+                const __m512 b = lanes<_MM_SHUFFLE(3, 0, 2, 1)>(a, a);
+                const __m512 c = lanes<_MM_SHUFFLE(3, 1, 0, 2)>(a, a);
+                const __m512 by = yzx(b);
+                const __m512 cy = yzx(c);
+                const __m512 u = _mm512_fmsub_ps(b, cy, _mm512_mul_ps(by, c));
+                // × (nx×4, ny×4, nz×4); the fourth lane (c3 × c3) zeroed, whatever c3 holds.
+                nr[k] = _mm512_maskz_mul_ps(__mmask16(0x0FFF), u, perm(spread_index(k), nn));
+            }
+        }
+        _mm512_mask_storeu_ps(out, __mmask16(0x0FFF),
+                              pack3<false>(lane_sums(pr[0], pr[1], pr[2], pr[3])));
+        if constexpr (Normals) {
+            const __m512 m = pack3<true>(lane_sums(nr[0], nr[1], nr[2], nr[3])); // x y z x y z …
+            const __m512 s = _mm512_mul_ps(m, m);
+            // x² + y² + z² of each vertex, in its three lanes.
+            const __m512i i0 = _mm512_setr_epi32(0, 0, 0, 3, 3, 3, 6, 6, 6, 9, 9, 9, 0, 0, 0, 0);
+            const __m512i i1 = _mm512_setr_epi32(1, 1, 1, 4, 4, 4, 7, 7, 7, 10, 10, 10, 0, 0, 0, 0);
+            const __m512i i2 = _mm512_setr_epi32(2, 2, 2, 5, 5, 5, 8, 8, 8, 11, 11, 11, 0, 0, 0, 0);
+            const __m512 len2 = _mm512_add_ps(_mm512_add_ps(perm(i0, s), perm(i1, s)), perm(i2, s));
+            const __m512 inv = _mm512_div_ps(_mm512_set1_ps(1.0f),
+                                             _mm512_mask_sqrt_ps(len2, __mmask16(0xFFFF), len2));
+            _mm512_mask_storeu_ps(out_nrm, __mmask16(0x0FFF), _mm512_mul_ps(m, inv));
+        }
+    }
+};
+#endif
+
+// Runs Block::block over W vertices at a time; the last partial block on padded local copies.
+template <std::size_t W, class T, class Index, class Block>
+inline void blocks_padded(const Index* joints4, const T* weights4, std::size_t n, const T* pos,
+                          T* out, const T* nrm, T* out_nrm, Block block) noexcept {
+    const std::size_t full = n - n % W;
+    for (std::size_t v = 0; v < full; v += W)
+        block(joints4 + 4 * v, weights4 + 4 * v, pos + 3 * v, out + 3 * v,
+              nrm ? nrm + 3 * v : nullptr, out_nrm ? out_nrm + 3 * v : nullptr);
+    const std::size_t rest = n - full;
+    if (rest == 0) return;
+    Index j[4 * W];
+    T w[4 * W], p[3 * W], o[3 * W], pn[3 * W], on[3 * W];
+    for (std::size_t i = 0; i < W; ++i) {
+        const std::size_t s = full + (i < rest ? i : rest - 1); // pad with the last vertex
+        for (std::size_t k = 0; k < 4; ++k) {
+            j[4 * i + k] = joints4[4 * s + k];
+            w[4 * i + k] = weights4[4 * s + k];
+        }
+        for (std::size_t k = 0; k < 3; ++k) {
+            p[3 * i + k] = pos[3 * s + k];
+            pn[3 * i + k] = nrm ? nrm[3 * s + k] : T(0);
+        }
+    }
+    block(j, w, p, o, nrm ? pn : nullptr, out_nrm ? on : nullptr);
+    for (std::size_t k = 0; k < 3 * rest; ++k) {
+        out[3 * full + k] = o[k];
+        if (out_nrm) out_nrm[3 * full + k] = on[k];
+    }
+}
+
+template <class T, class Index>
+inline void skin_linear(const mat4<T>* mats, const Index* joints4, const T* weights4, std::size_t n,
+                        const vec3<T>* vpos, vec3<T>* vout, const vec3<T>* vnrm,
+                        vec3<T>* vout_nrm) noexcept {
+    static_assert(sizeof(vec3<T>) == 3 * sizeof(T), "vec3<T> must be three packed scalars");
+    static_assert(sizeof(mat4<T>) == 16 * sizeof(T), "mat4<T> must be 16 packed scalars");
+    const T* pos = reinterpret_cast<const T*>(vpos);
+    T* out = reinterpret_cast<T*>(vout);
+    const T* nrm = reinterpret_cast<const T*>(vnrm);
+    T* out_nrm = reinterpret_cast<T*>(vout_nrm);
+#if GYRO_BATCH_X86_LEVEL >= 3
+    if constexpr (std::is_same_v<T, float>) {
+        if (nrm) {
+            blocks_padded<4>(
+                joints4, weights4, n, pos, out, nrm, out_nrm,
+                [mats](const Index* j, const T* w, const T* p, T* o, const T* pn, T* on) {
+                    lbs_avx512_f32::block<true>(mats, j, w, p, o, pn, on);
+                });
+        } else {
+            blocks_padded<4>(
+                joints4, weights4, n, pos, out, nrm, out_nrm,
+                [mats](const Index* j, const T* w, const T* p, T* o, const T* pn, T* on) {
+                    lbs_avx512_f32::block<false>(mats, j, w, p, o, pn, on);
+                });
+        }
+        return;
+    }
+#endif
+    using C = typename col_of<T>::type;
+    if (nrm)
+        skin_linear_columns<C, true>(mats, joints4, weights4, n, pos, out, nrm, out_nrm);
+    else
+        skin_linear_columns<C, false>(mats, joints4, weights4, n, pos, out, nrm, out_nrm);
+}
+
+// ---- dual-quaternion skinning: W vertices per block, lane-wise -----------------------------------
+// Each S extends a batch_x86.hpp kernel description K (load, store, set1, mul, fmadd, split,
+// merge, lanes) with add, sub, div, flip_if_negative(w, d) = d < 0 ? −w : w, and soa4: the 4×4
+// transposes that turn W rows of four scalars (at W addresses) into four registers.
+
+#if GYRO_BATCH_X86_LEVEL >= 2
+struct dqs_avx2_f32 : avx2_f32 {
+    static reg add(reg a, reg b) noexcept { return _mm256_add_ps(a, b); }
+    static reg sub(reg a, reg b) noexcept { return _mm256_sub_ps(a, b); }
+    static reg div(reg a, reg b) noexcept { return _mm256_div_ps(a, b); }
+    static reg flip_if_negative(reg w, reg d) noexcept {
+        const reg neg = _mm256_cmp_ps(d, _mm256_setzero_ps(), _CMP_LT_OQ);
+        return _mm256_xor_ps(w, _mm256_and_ps(neg, _mm256_set1_ps(-0.0f)));
+    }
+    static void soa4(const float* const* r, reg (&o)[4]) noexcept {
+        reg a[4];
+        for (int i = 0; i < 4; ++i)
+            a[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(r[i])),
+                                        _mm_loadu_ps(r[i + 4]), 1);
+        const reg t0 = _mm256_unpacklo_ps(a[0], a[1]), t1 = _mm256_unpacklo_ps(a[2], a[3]);
+        const reg t2 = _mm256_unpackhi_ps(a[0], a[1]), t3 = _mm256_unpackhi_ps(a[2], a[3]);
+        o[0] = _mm256_shuffle_ps(t0, t1, _MM_SHUFFLE(1, 0, 1, 0));
+        o[1] = _mm256_shuffle_ps(t0, t1, _MM_SHUFFLE(3, 2, 3, 2));
+        o[2] = _mm256_shuffle_ps(t2, t3, _MM_SHUFFLE(1, 0, 1, 0));
+        o[3] = _mm256_shuffle_ps(t2, t3, _MM_SHUFFLE(3, 2, 3, 2));
+    }
+};
+struct dqs_avx2_f64 : avx2_f64 {
+    static reg add(reg a, reg b) noexcept { return _mm256_add_pd(a, b); }
+    static reg sub(reg a, reg b) noexcept { return _mm256_sub_pd(a, b); }
+    static reg div(reg a, reg b) noexcept { return _mm256_div_pd(a, b); }
+    static reg flip_if_negative(reg w, reg d) noexcept {
+        const reg neg = _mm256_cmp_pd(d, _mm256_setzero_pd(), _CMP_LT_OQ);
+        return _mm256_xor_pd(w, _mm256_and_pd(neg, _mm256_set1_pd(-0.0)));
+    }
+    static reg pair(const double* lo, const double* hi) noexcept {
+        return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(lo)), _mm_loadu_pd(hi), 1);
+    }
+    static void soa4(const double* const* r, reg (&o)[4]) noexcept {
+        const reg a = pair(r[0], r[2]), b = pair(r[1], r[3]);                 // xy of 0 2, of 1 3
+        const reg c = pair(r[0] + 2, r[2] + 2), d = pair(r[1] + 2, r[3] + 2); // zw
+        o[0] = _mm256_unpacklo_pd(a, b);
+        o[1] = _mm256_unpackhi_pd(a, b);
+        o[2] = _mm256_unpacklo_pd(c, d);
+        o[3] = _mm256_unpackhi_pd(c, d);
+    }
+};
+#endif
+
+struct dqs_sse2_f32 : sse2_f32 {
+    static reg add(reg a, reg b) noexcept { return _mm_add_ps(a, b); }
+    static reg sub(reg a, reg b) noexcept { return _mm_sub_ps(a, b); }
+    static reg div(reg a, reg b) noexcept { return _mm_div_ps(a, b); }
+    static reg flip_if_negative(reg w, reg d) noexcept {
+        return _mm_xor_ps(w, _mm_and_ps(_mm_cmplt_ps(d, _mm_setzero_ps()), _mm_set1_ps(-0.0f)));
+    }
+    static void soa4(const float* const* r, reg (&o)[4]) noexcept {
+        const reg a0 = _mm_loadu_ps(r[0]), a1 = _mm_loadu_ps(r[1]);
+        const reg a2 = _mm_loadu_ps(r[2]), a3 = _mm_loadu_ps(r[3]);
+        const reg t0 = _mm_unpacklo_ps(a0, a1), t1 = _mm_unpacklo_ps(a2, a3);
+        const reg t2 = _mm_unpackhi_ps(a0, a1), t3 = _mm_unpackhi_ps(a2, a3);
+        o[0] = _mm_movelh_ps(t0, t1);
+        o[1] = _mm_movehl_ps(t1, t0);
+        o[2] = _mm_movelh_ps(t2, t3);
+        o[3] = _mm_movehl_ps(t3, t2);
+    }
+};
+struct dqs_sse2_f64 : sse2_f64 {
+    static reg add(reg a, reg b) noexcept { return _mm_add_pd(a, b); }
+    static reg sub(reg a, reg b) noexcept { return _mm_sub_pd(a, b); }
+    static reg div(reg a, reg b) noexcept { return _mm_div_pd(a, b); }
+    static reg flip_if_negative(reg w, reg d) noexcept {
+        return _mm_xor_pd(w, _mm_and_pd(_mm_cmplt_pd(d, _mm_setzero_pd()), _mm_set1_pd(-0.0)));
+    }
+    static void soa4(const double* const* r, reg (&o)[4]) noexcept {
+        const reg a = _mm_loadu_pd(r[0]), b = _mm_loadu_pd(r[1]);
+        const reg c = _mm_loadu_pd(r[0] + 2), d = _mm_loadu_pd(r[1] + 2);
+        o[0] = _mm_unpacklo_pd(a, b);
+        o[1] = _mm_unpackhi_pd(a, b);
+        o[2] = _mm_unpacklo_pd(c, d);
+        o[3] = _mm_unpackhi_pd(c, d);
+    }
+};
+
+#if GYRO_BATCH_X86_LEVEL >= 2
+template <class T>
+using dqs_kernel = std::conditional_t<std::is_same_v<T, float>, dqs_avx2_f32, dqs_avx2_f64>;
+#else
+template <class T>
+using dqs_kernel = std::conditional_t<std::is_same_v<T, float>, dqs_sse2_f32, dqs_sse2_f64>;
+#endif
+
+template <class S> struct dqs_block {
+    using T = typename S::scalar;
+    using reg = typename S::reg;
+    static constexpr std::size_t W = std::size_t(S::lanes);
+    const dual_quat<T>* dqs;
+
+    // x y z of W interleaved vectors.
+    static void load3(const T* p, reg& x, reg& y, reg& z) noexcept {
+        S::split(S::load(p), S::load(p + W), S::load(p + 2 * W), x, y, z);
+    }
+    static void store3(T* p, reg x, reg y, reg z) noexcept {
+        reg a, b, c;
+        S::merge(x, y, z, a, b, c);
+        S::store(p, a);
+        S::store(p + W, b);
+        S::store(p + 2 * W, c);
+    }
+    static reg dot4(const reg (&a)[4], const reg (&b)[4]) noexcept {
+        return S::add(S::fmadd(a[3], b[3], S::mul(a[0], b[0])),
+                      S::fmadd(a[1], b[1], S::mul(a[2], b[2])));
+    }
+
+    template <class Index>
+    void operator()(const Index* j, const T* w, const T* p, T* o, const T* pn,
+                    T* on) const noexcept {
+        const T* rows[W];
+        reg wt[4], r0[4], r[4], d[4];
+        for (std::size_t i = 0; i < W; ++i)
+            rows[i] = w + 4 * i;
+        S::soa4(rows, wt);
+        for (int k = 0; k < 4; ++k) {
+            reg rk[4], dk[4];
+            for (std::size_t i = 0; i < W; ++i)
+                rows[i] = reinterpret_cast<const T*>(
+                    dqs + static_cast<std::size_t>(j[4 * i + std::size_t(k)]));
+            S::soa4(rows, rk);
+            for (std::size_t i = 0; i < W; ++i)
+                rows[i] += 4; // the dual part
+            S::soa4(rows, dk);
+            if (k == 0) {
+                for (int c = 0; c < 4; ++c) {
+                    r0[c] = rk[c];
+                    r[c] = S::mul(wt[0], rk[c]);
+                    d[c] = S::mul(wt[0], dk[c]);
+                }
+            } else {
+                const reg s = S::flip_if_negative(wt[k], dot4(r0, rk));
+                for (int c = 0; c < 4; ++c) {
+                    r[c] = S::fmadd(s, rk[c], r[c]);
+                    d[c] = S::fmadd(s, dk[c], d[c]);
+                }
+            }
+        }
+        // r, d: x y z w. ‖r‖², to_matrix(r) = ‖r‖²·R, t = 2·vec(d·r̄).
+        const reg x = r[0], y = r[1], z = r[2], rw = r[3];
+        const reg inv = S::div(S::set1(T(1)), dot4(r, r));
+        const reg ww = S::mul(rw, rw), xx = S::mul(x, x), yy = S::mul(y, y), zz = S::mul(z, z);
+        const reg xy = S::mul(x, y), xz = S::mul(x, z), yz = S::mul(y, z);
+        const reg wx = S::mul(rw, x), wy = S::mul(rw, y), wz = S::mul(rw, z);
+        const reg two = S::set1(T(2));
+        const reg m00 = S::sub(S::add(ww, xx), S::add(yy, zz));
+        const reg m11 = S::add(S::sub(ww, xx), S::sub(yy, zz));
+        const reg m22 = S::sub(S::sub(ww, xx), S::sub(yy, zz));
+        const reg m01 = S::mul(two, S::sub(xy, wz)), m10 = S::mul(two, S::add(xy, wz));
+        const reg m02 = S::mul(two, S::add(xz, wy)), m20 = S::mul(two, S::sub(xz, wy));
+        const reg m12 = S::mul(two, S::sub(yz, wx)), m21 = S::mul(two, S::add(yz, wx));
+        // vec(d·r̄) = r.w·d.v − d.w·r.v + r.v × d.v
+        const reg tx = S::mul(two, S::add(S::sub(S::mul(rw, d[0]), S::mul(d[3], x)),
+                                          S::sub(S::mul(y, d[2]), S::mul(z, d[1]))));
+        const reg ty = S::mul(two, S::add(S::sub(S::mul(rw, d[1]), S::mul(d[3], y)),
+                                          S::sub(S::mul(z, d[0]), S::mul(x, d[2]))));
+        const reg tz = S::mul(two, S::add(S::sub(S::mul(rw, d[2]), S::mul(d[3], z)),
+                                          S::sub(S::mul(x, d[1]), S::mul(y, d[0]))));
+        reg px, py, pz;
+        load3(p, px, py, pz);
+        store3(o, S::mul(inv, S::fmadd(m02, pz, S::fmadd(m01, py, S::fmadd(m00, px, tx)))),
+               S::mul(inv, S::fmadd(m12, pz, S::fmadd(m11, py, S::fmadd(m10, px, ty)))),
+               S::mul(inv, S::fmadd(m22, pz, S::fmadd(m21, py, S::fmadd(m20, px, tz)))));
+        if (pn) {
+            load3(pn, px, py, pz);
+            store3(on, S::mul(inv, S::fmadd(m02, pz, S::fmadd(m01, py, S::mul(m00, px)))),
+                   S::mul(inv, S::fmadd(m12, pz, S::fmadd(m11, py, S::mul(m10, px)))),
+                   S::mul(inv, S::fmadd(m22, pz, S::fmadd(m21, py, S::mul(m20, px)))));
+        }
+    }
+};
+
+template <class T, class Index>
+inline void skin_dual_quat(const dual_quat<T>* dqs, const Index* joints4, const T* weights4,
+                           std::size_t n, const vec3<T>* vpos, vec3<T>* vout, const vec3<T>* vnrm,
+                           vec3<T>* vout_nrm) noexcept {
+    static_assert(sizeof(vec3<T>) == 3 * sizeof(T), "vec3<T> must be three packed scalars");
+    static_assert(sizeof(dual_quat<T>) == 8 * sizeof(T), "dual_quat<T> must be 8 packed scalars");
+    using S = dqs_kernel<T>;
+    blocks_padded<std::size_t(S::lanes)>(
+        joints4, weights4, n, reinterpret_cast<const T*>(vpos), reinterpret_cast<T*>(vout),
+        reinterpret_cast<const T*>(vnrm), reinterpret_cast<T*>(vout_nrm), dqs_block<S>{dqs});
+}
+
+} // namespace GYRO_BATCH_ISA_NS
+} // namespace gyro::detail::simd
+
+#endif // GYRO_BATCH_X86_LEVEL
