@@ -5,6 +5,9 @@
 // - Laws: one joint with weight 1 is that joint's motion; identity joints leave the mesh alone;
 //   DQS keeps every blended transform rigid (distances to the joint axis are kept under a twist),
 //   where LBS collapses (the candy wrapper); normals come out unit.
+// - The SIMD paths (float, double) against the scalar loops detail::skin_*_scalar: every vertex
+//   count from 0 to 40 and a few larger (tails of every length), normals on and off, joint indices
+//   of type uint8_t, uint16_t and int, a vertex with vanishing weights among the others.
 #include <gyro/interop/glm.hpp>
 #include <gyro/skin.hpp>
 
@@ -205,6 +208,69 @@ TYPED_TEST(Skin, skinning_is_accurate_against_the_reference) {
         expect_within(sl, 8.0);
         expect_within(sd, 16.0);
     }
+}
+
+// The public (SIMD for float and double) functions against the scalar loops, vertex for vertex:
+// both are within the reference bounds (8ε LBS, 16ε DQS, scaled as in the accuracy test), so they
+// agree to twice that; normals to 32ε (unit vectors). Counts 0…40 and 61, 128, 257: every tail
+// length of every kernel width. Vertex 5 (where present) has all four weights 0: position 0 and NaN
+// normal for LBS, NaN everything for DQS, on both paths; its neighbours are unaffected.
+template <class T, class Index> void check_simd_against_scalar(std::uint64_t seed) {
+    std::vector<std::size_t> counts;
+    for (std::size_t n = 0; n <= 40; ++n)
+        counts.push_back(n);
+    for (std::size_t n : {std::size_t(61), std::size_t(128), std::size_t(257)})
+        counts.push_back(n);
+    for (std::size_t n : counts) {
+        mesh<T> m = random_mesh<T>(n, seed + n);
+        std::vector<Index> joints(m.joints.begin(), m.joints.end());
+        if (n > 5)
+            for (int k = 0; k < 4; ++k)
+                m.weights[20 + std::size_t(k)] = T(0);
+        T tmax = 0;
+        for (const rigid<T>& r : m.poses)
+            tmax = std::fmax(tmax, gyro::length(r.translation));
+        // Exact-size outputs (ASan sees any write past them); nullptr data for n = 0 is allowed.
+        std::vector<vec3<T>> p1(n), n1(n), p2(n), n2(n), p3(n), p4(n), n4(n), p5(n);
+        const vec3<T>* pos = m.positions.data();
+        const vec3<T>* nrm = m.normals.data();
+        gyro::skin_linear(m.matrices.data(), 6, joints.data(), m.weights.data(), n, pos, p1.data(),
+                          nrm, n1.data());
+        gyro::detail::skin_linear_scalar(m.matrices.data(), 6, joints.data(), m.weights.data(), n,
+                                         pos, p2.data(), nrm, n2.data());
+        gyro::skin_linear(m.matrices.data(), 6, joints.data(), m.weights.data(), n, pos, p3.data());
+        gyro::skin_dual_quat(m.dqs.data(), 6, joints.data(), m.weights.data(), n, pos, p4.data(),
+                             nrm, n4.data());
+        gyro::skin_dual_quat(m.dqs.data(), 6, joints.data(), m.weights.data(), n, pos, p5.data());
+        std::vector<vec3<T>> p6(n), n6(n);
+        gyro::detail::skin_dual_quat_scalar(m.dqs.data(), 6, joints.data(), m.weights.data(), n,
+                                            pos, p6.data(), nrm, n6.data());
+        for (std::size_t v = 0; v < n; ++v) {
+            SCOPED_TRACE(::testing::Message() << "n = " << n << ", vertex " << v);
+            if (n > 5 && v == 5) {
+                EXPECT_EQ(p1[v], (vec3<T>{0, 0, 0}));
+                EXPECT_TRUE(std::isnan(n1[v].x) && std::isnan(n1[v].y) && std::isnan(n1[v].z));
+                EXPECT_TRUE(std::isnan(p4[v].x) && std::isnan(p4[v].y) && std::isnan(p4[v].z));
+                EXPECT_TRUE(std::isnan(n4[v].x) && std::isnan(n4[v].y) && std::isnan(n4[v].z));
+                EXPECT_TRUE(std::isnan(p6[v].x) && std::isnan(n2[v].x));
+                continue;
+            }
+            EXPECT_EQ(p1[v], p3[v]); // positions do not depend on whether normals are asked for
+            EXPECT_EQ(p4[v], p5[v]);
+            const T scale = gyro::length(m.positions[v]) + tmax;
+            EXPECT_LE(vec_error(p1[v], p2[v]), tol<T>(16) * scale);
+            EXPECT_LE(vec_error(n1[v], n2[v]), tol<T>(32));
+            EXPECT_LE(vec_error(p4[v], p6[v]), tol<T>(32) * scale);
+            EXPECT_LE(vec_error(n4[v], n6[v]), tol<T>(32));
+        }
+    }
+}
+
+TYPED_TEST(Skin, simd_paths_agree_with_the_scalar_loops_for_every_count_and_index_type) {
+    using T = TypeParam;
+    check_simd_against_scalar<T, std::uint8_t>(80);
+    check_simd_against_scalar<T, std::uint16_t>(81);
+    check_simd_against_scalar<T, int>(82);
 }
 
 TYPED_TEST(SkinGlm, skinning_agrees_with_the_same_loops_written_with_glm) {
