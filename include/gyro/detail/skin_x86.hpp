@@ -293,8 +293,9 @@ inline void blocks_padded(const Index* joints4, const T* weights4, std::size_t n
               nrm ? nrm + 3 * v : nullptr, out_nrm ? out_nrm + 3 * v : nullptr);
     const std::size_t rest = n - full;
     if (rest == 0) return;
-    Index j[4 * W];
-    T w[4 * W], p[3 * W], o[3 * W], pn[3 * W], on[3 * W];
+    Index j[4 * W]{};
+    T w[4 * W]{}, p[3 * W]{}, o[3 * W]{}, pn[3 * W]{},
+        on[3 * W]{}; // (zeroed: GCC cannot see that o, on are written)
     for (std::size_t i = 0; i < W; ++i) {
         const std::size_t s = full + (i < rest ? i : rest - 1); // pad with the last vertex
         for (std::size_t k = 0; k < 4; ++k) {
