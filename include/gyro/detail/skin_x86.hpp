@@ -40,8 +40,8 @@ inline namespace GYRO_BATCH_ISA_NS { // see batch_isa.hpp
 
 // ---- one 4-vector (a matrix column) per register -----------------------------------------------
 // Each C has: scalar, reg, load (4 scalars), set1, mul, add, fmadd(a, b, c) = a·b + c,
-// fmsub(a, b, c) = a·b − c, yzx (lanes x y z w → y z x w), sum3 (x + y + z in every lane),
-// sqrt, div, store3 (x y z; `four`: may write a fourth scalar, which belongs to the next vertex).
+// fmsub(a, b, c) = a·b − c, yzx (lanes x y z w → y z x w), sum3 (x + y + z in the first lane),
+// pack4 (the first lanes of four registers), lane<K> (lane K in every lane), sqrt, div, store3 (x y z; `four`: may write a fourth scalar, which belongs to the next vertex).
 
 struct col_f32 {
     using scalar = float;
@@ -59,10 +59,13 @@ struct col_f32 {
 #endif
     static reg yzx(reg a) noexcept { return _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1)); }
     static reg sum3(reg a) noexcept {
-        const reg s = _mm_add_ss(_mm_add_ss(a, _mm_shuffle_ps(a, a, _MM_SHUFFLE(1, 1, 1, 1))),
-                                 _mm_movehl_ps(a, a));
-        return _mm_shuffle_ps(s, s, 0);
+        return _mm_add_ss(_mm_add_ss(a, _mm_shuffle_ps(a, a, _MM_SHUFFLE(1, 1, 1, 1))),
+                          _mm_movehl_ps(a, a));
     }
+    static reg pack4(reg a, reg b, reg c, reg d) noexcept {
+        return _mm_movelh_ps(_mm_unpacklo_ps(a, b), _mm_unpacklo_ps(c, d));
+    }
+    template <int K> static reg lane(reg a) noexcept { return _mm_shuffle_ps(a, a, K * 0x55); }
     static reg sqrt(reg a) noexcept { return _mm_sqrt_ps(a); }
     static reg div(reg a, reg b) noexcept { return _mm_div_ps(a, b); }
     static void store3(float* p, reg v, bool four) noexcept {
@@ -93,9 +96,12 @@ struct col_f64 {
     static reg yzx(reg a) noexcept { return _mm256_permute4x64_pd(a, _MM_SHUFFLE(3, 0, 2, 1)); }
     static reg sum3(reg a) noexcept {
         const __m128d lo = _mm256_castpd256_pd128(a), hi = _mm256_extractf128_pd(a, 1);
-        const __m128d s = _mm_add_sd(_mm_add_sd(lo, _mm_unpackhi_pd(lo, lo)), hi);
-        return _mm256_broadcastsd_pd(s);
+        return _mm256_castpd128_pd256(_mm_add_sd(_mm_add_sd(lo, _mm_unpackhi_pd(lo, lo)), hi));
     }
+    static reg pack4(reg a, reg b, reg c, reg d) noexcept {
+        return _mm256_permute2f128_pd(_mm256_unpacklo_pd(a, b), _mm256_unpacklo_pd(c, d), 0x20);
+    }
+    template <int K> static reg lane(reg a) noexcept { return _mm256_permute4x64_pd(a, K * 0x55); }
     static reg sqrt(reg a) noexcept { return _mm256_sqrt_pd(a); }
     static reg div(reg a, reg b) noexcept { return _mm256_div_pd(a, b); }
     static void store3(double* p, reg v, bool) noexcept {
@@ -126,8 +132,15 @@ struct col_f64 {
         return {_mm_shuffle_pd(a.xy, a.zw, 1), _mm_shuffle_pd(a.xy, a.zw, 2)}; // y z, x w
     }
     static reg sum3(reg a) noexcept {
-        __m128d s = _mm_add_sd(_mm_add_sd(a.xy, _mm_unpackhi_pd(a.xy, a.xy)), a.zw);
-        s = _mm_unpacklo_pd(s, s);
+        const __m128d s = _mm_add_sd(_mm_add_sd(a.xy, _mm_unpackhi_pd(a.xy, a.xy)), a.zw);
+        return {s, s};
+    }
+    static reg pack4(reg a, reg b, reg c, reg d) noexcept {
+        return {_mm_unpacklo_pd(a.xy, b.xy), _mm_unpacklo_pd(c.xy, d.xy)};
+    }
+    template <int K> static reg lane(reg a) noexcept {
+        const __m128d h = K < 2 ? a.xy : a.zw;
+        const __m128d s = K % 2 == 0 ? _mm_unpacklo_pd(h, h) : _mm_unpackhi_pd(h, h);
         return {s, s};
     }
     static reg sqrt(reg a) noexcept { return {_mm_sqrt_pd(a.xy), _mm_sqrt_pd(a.zw)}; }
@@ -145,55 +158,65 @@ template <class T> struct col_of;
 template <> struct col_of<float> { using type = col_f32; };
 template <> struct col_of<double> { using type = col_f64; };
 
-/// cof(A)·n / ‖cof(A)·n‖ for the columns c0, c1, c2 of A: the cofactor columns c1 × c2, c2 × c0,
+/// cof(A)·n (not yet divided by its length) for the columns c0, c1, c2 of A: the cofactor columns c1 × c2, c2 × c0,
 /// c0 × c1 as u = a·yzx(b) − yzx(a)·b (cross(a, b) = yzx(u)), summed with n's weights before the
 /// one yzx. The fourth lane holds rubbish and is never stored.
 template <class C>
-inline typename C::reg unit_cofactor_normal(typename C::reg c0, typename C::reg c1,
-                                            typename C::reg c2,
-                                            const typename C::scalar* n) noexcept {
+inline typename C::reg cofactor_normal(typename C::reg c0, typename C::reg c1, typename C::reg c2,
+                                       const typename C::scalar* n) noexcept {
     using reg = typename C::reg;
     const reg r0 = C::yzx(c0), r1 = C::yzx(c1), r2 = C::yzx(c2);
     const reg u12 = C::fmsub(c1, r2, C::mul(r1, c2));
     const reg u20 = C::fmsub(c2, r0, C::mul(r2, c0));
     const reg u01 = C::fmsub(c0, r1, C::mul(r0, c1));
-    const reg m = C::yzx(
+    return C::yzx(
         C::fmadd(u01, C::set1(n[2]), C::fmadd(u20, C::set1(n[1]), C::mul(u12, C::set1(n[0])))));
-    return C::mul(m, C::div(C::set1(typename C::scalar(1)), C::sqrt(C::sum3(C::mul(m, m)))));
 }
 
-template <class C, bool Normals, class Index>
-inline void skin_linear_columns(const mat4<typename C::scalar>* mats, const Index* joints4,
-                                const typename C::scalar* weights4, std::size_t n,
-                                const typename C::scalar* pos, typename C::scalar* out,
-                                const typename C::scalar* nrm,
-                                typename C::scalar* out_nrm) noexcept {
+// Four vertices per block: the blends and positions one by one, then the four normals' lengths
+// in one register (one square root and one division for four vertices: both are slow).
+template <class C, bool Normals, class Index> struct lbs_columns {
     using T = typename C::scalar;
     using reg = typename C::reg;
-    for (std::size_t v = 0; v < n; ++v) {
-        const Index* j = joints4 + 4 * v;
-        const T* w = weights4 + 4 * v;
-        const T* m0 = mats[static_cast<std::size_t>(j[0])].e;
-        const T* m1 = mats[static_cast<std::size_t>(j[1])].e;
-        const T* m2 = mats[static_cast<std::size_t>(j[2])].e;
-        const T* m3 = mats[static_cast<std::size_t>(j[3])].e;
-        const reg w0 = C::set1(w[0]), w1 = C::set1(w[1]), w2 = C::set1(w[2]), w3 = C::set1(w[3]);
-        reg c[4];
-        for (int i = 0; i < 4; ++i)
-            c[i] = C::fmadd(
-                w3, C::load(m3 + 4 * i),
-                C::fmadd(w2, C::load(m2 + 4 * i),
-                         C::fmadd(w1, C::load(m1 + 4 * i), C::mul(w0, C::load(m0 + 4 * i)))));
-        const T* p = pos + 3 * v;
-        const reg r = C::fmadd(c[2], C::set1(p[2]),
-                               C::fmadd(c[1], C::set1(p[1]), C::fmadd(c[0], C::set1(p[0]), c[3])));
-        const bool four = v + 1 < n;
-        C::store3(out + 3 * v, r, four);
-        if constexpr (Normals)
-            C::store3(out_nrm + 3 * v, unit_cofactor_normal<C>(c[0], c[1], c[2], nrm + 3 * v),
-                      four);
+    const mat4<T>* mats;
+
+    void operator()(const Index* joints4, const T* weights4, const T* pos, T* out, const T* nrm,
+                    T* out_nrm) const noexcept {
+        reg m[4];
+        for (std::size_t v = 0; v < 4; ++v) {
+            const Index* j = joints4 + 4 * v;
+            const T* w = weights4 + 4 * v;
+            const T* m0 = mats[static_cast<std::size_t>(j[0])].e;
+            const T* m1 = mats[static_cast<std::size_t>(j[1])].e;
+            const T* m2 = mats[static_cast<std::size_t>(j[2])].e;
+            const T* m3 = mats[static_cast<std::size_t>(j[3])].e;
+            const reg w0 = C::set1(w[0]), w1 = C::set1(w[1]), w2 = C::set1(w[2]);
+            const reg w3 = C::set1(w[3]);
+            reg c[4];
+            for (int i = 0; i < 4; ++i)
+                c[i] = C::fmadd(
+                    w3, C::load(m3 + 4 * i),
+                    C::fmadd(w2, C::load(m2 + 4 * i),
+                             C::fmadd(w1, C::load(m1 + 4 * i), C::mul(w0, C::load(m0 + 4 * i)))));
+            const T* p = pos + 3 * v;
+            const reg r =
+                C::fmadd(c[2], C::set1(p[2]),
+                         C::fmadd(c[1], C::set1(p[1]), C::fmadd(c[0], C::set1(p[0]), c[3])));
+            C::store3(out + 3 * v, r, v < 3); // the fourth scalar: the next vertex's, stored later
+            if constexpr (Normals) m[v] = cofactor_normal<C>(c[0], c[1], c[2], nrm + 3 * v);
+        }
+        if constexpr (Normals) {
+            const reg inv =
+                C::div(C::set1(T(1)),
+                       C::sqrt(C::pack4(C::sum3(C::mul(m[0], m[0])), C::sum3(C::mul(m[1], m[1])),
+                                        C::sum3(C::mul(m[2], m[2])), C::sum3(C::mul(m[3], m[3])))));
+            C::store3(out_nrm, C::mul(m[0], C::template lane<0>(inv)), true);
+            C::store3(out_nrm + 3, C::mul(m[1], C::template lane<1>(inv)), true);
+            C::store3(out_nrm + 6, C::mul(m[2], C::template lane<2>(inv)), true);
+            C::store3(out_nrm + 9, C::mul(m[3], C::template lane<3>(inv)), false);
+        }
     }
-}
+};
 
 #if GYRO_BATCH_X86_LEVEL >= 3
 // AVX-512, float: one register per matrix (see the header comment), four vertices per step.
@@ -344,9 +367,11 @@ inline void skin_linear(const mat4<T>* mats, const Index* joints4, const T* weig
 #endif
     using C = typename col_of<T>::type;
     if (nrm)
-        skin_linear_columns<C, true>(mats, joints4, weights4, n, pos, out, nrm, out_nrm);
+        blocks_padded<4>(joints4, weights4, n, pos, out, nrm, out_nrm,
+                         lbs_columns<C, true, Index>{mats});
     else
-        skin_linear_columns<C, false>(mats, joints4, weights4, n, pos, out, nrm, out_nrm);
+        blocks_padded<4>(joints4, weights4, n, pos, out, nrm, out_nrm,
+                         lbs_columns<C, false, Index>{mats});
 }
 
 // ---- dual-quaternion skinning: W vertices per block, lane-wise -----------------------------------
