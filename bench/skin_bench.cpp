@@ -4,7 +4,8 @@
 //                   blended 3×3, renormalized — GLM code rarely computes the inverse transpose)
 //   skin_dual_quat  gyro::skin_dual_quat vs a GLM loop (Σ ±w·dualquat, normalize, dq * p; normals
 //                   by the blended real part)
-// One item is one vertex.
+// Each with normals (skin_linear, skin_dual_quat) and positions only (…_positions: no normal
+// arrays passed, the GLM loop computes no normals). One item is one vertex.
 #include "bench_support.hpp"
 
 #include <gyro/skin.hpp>
@@ -12,7 +13,10 @@
 #include <glm/gtx/norm.hpp> // before dual_quaternion.hpp: it calls length2 unqualified
 #include <glm/gtx/dual_quaternion.hpp>
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 namespace {
@@ -59,77 +63,126 @@ template <class T> struct skin_case {
     }
 };
 
-template <class T> void linear_gyro(benchmark::State& state, std::size_t n) {
+// The GLM loops (one pass over the mesh).
+template <class T, bool Normals> void linear_glm_pass(skin_case<T>& c, std::size_t n) {
+    for (std::size_t v = 0; v < n; ++v) {
+        const std::uint16_t* j = &c.joints[4 * v];
+        const T* w = &c.weights[4 * v];
+        const glm::mat<4, 4, T> m = c.gmats[j[0]] * w[0] + c.gmats[j[1]] * w[1] +
+                                    c.gmats[j[2]] * w[2] + c.gmats[j[3]] * w[3];
+        const glm::vec<3, T> p(c.pos[v].x, c.pos[v].y, c.pos[v].z);
+        const glm::vec<3, T> nn(c.nrm[v].x, c.nrm[v].y, c.nrm[v].z);
+        const glm::vec<4, T> q = m * glm::vec<4, T>(p, T(1));
+        c.out_pos[v] = {q.x, q.y, q.z};
+        if constexpr (Normals) {
+            const glm::vec<3, T> r = glm::normalize(glm::mat<3, 3, T>(m) * nn);
+            c.out_nrm[v] = {r.x, r.y, r.z};
+        }
+    }
+}
+template <class T, bool Normals> void dq_glm_pass(skin_case<T>& c, std::size_t n) {
+    for (std::size_t v = 0; v < n; ++v) {
+        const std::uint16_t* j = &c.joints[4 * v];
+        const T* w = &c.weights[4 * v];
+        const auto& d0 = c.gdqs[j[0]];
+        glm::tdualquat<T, glm::defaultp> b = d0 * w[0];
+        for (int k = 1; k < 4; ++k) {
+            const auto& d = c.gdqs[j[k]];
+            b = b + d * (glm::dot(d0.real, d.real) < T(0) ? -w[k] : w[k]);
+        }
+        b = glm::normalize(b);
+        const glm::vec<3, T> p(c.pos[v].x, c.pos[v].y, c.pos[v].z);
+        const glm::vec<3, T> nn(c.nrm[v].x, c.nrm[v].y, c.nrm[v].z);
+        const glm::vec<3, T> q = b * p;
+        c.out_pos[v] = {q.x, q.y, q.z};
+        if constexpr (Normals) {
+            const glm::vec<3, T> r = b.real * nn;
+            c.out_nrm[v] = {r.x, r.y, r.z};
+        }
+    }
+}
+
+template <class T, bool Normals> void linear_gyro(benchmark::State& state, std::size_t n) {
     skin_case<T> c(n);
     for (auto _ : state) {
         gyro::skin_linear(c.mats.data(), joint_count, c.joints.data(), c.weights.data(), n,
-                          c.pos.data(), c.out_pos.data(), c.nrm.data(), c.out_nrm.data());
+                          c.pos.data(), c.out_pos.data(), Normals ? c.nrm.data() : nullptr,
+                          Normals ? c.out_nrm.data() : nullptr);
         benchmark::ClobberMemory();
     }
     bench::set_items(state, n);
 }
-template <class T> void linear_glm(benchmark::State& state, std::size_t n) {
+template <class T, bool Normals> void linear_glm(benchmark::State& state, std::size_t n) {
     skin_case<T> c(n);
     for (auto _ : state) {
-        for (std::size_t v = 0; v < n; ++v) {
-            const std::uint16_t* j = &c.joints[4 * v];
-            const T* w = &c.weights[4 * v];
-            const glm::mat<4, 4, T> m = c.gmats[j[0]] * w[0] + c.gmats[j[1]] * w[1] +
-                                        c.gmats[j[2]] * w[2] + c.gmats[j[3]] * w[3];
-            const glm::vec<3, T> p(c.pos[v].x, c.pos[v].y, c.pos[v].z);
-            const glm::vec<3, T> nn(c.nrm[v].x, c.nrm[v].y, c.nrm[v].z);
-            const glm::vec<4, T> q = m * glm::vec<4, T>(p, T(1));
-            const glm::vec<3, T> r = glm::normalize(glm::mat<3, 3, T>(m) * nn);
-            c.out_pos[v] = {q.x, q.y, q.z};
-            c.out_nrm[v] = {r.x, r.y, r.z};
-        }
+        linear_glm_pass<T, Normals>(c, n);
         benchmark::ClobberMemory();
     }
     bench::set_items(state, n);
 }
-template <class T> void dq_gyro(benchmark::State& state, std::size_t n) {
+template <class T, bool Normals> void dq_gyro(benchmark::State& state, std::size_t n) {
     skin_case<T> c(n);
     for (auto _ : state) {
         gyro::skin_dual_quat(c.dqs.data(), joint_count, c.joints.data(), c.weights.data(), n,
-                             c.pos.data(), c.out_pos.data(), c.nrm.data(), c.out_nrm.data());
+                             c.pos.data(), c.out_pos.data(), Normals ? c.nrm.data() : nullptr,
+                             Normals ? c.out_nrm.data() : nullptr);
         benchmark::ClobberMemory();
     }
     bench::set_items(state, n);
 }
-template <class T> void dq_glm(benchmark::State& state, std::size_t n) {
+template <class T, bool Normals> void dq_glm(benchmark::State& state, std::size_t n) {
     skin_case<T> c(n);
     for (auto _ : state) {
-        for (std::size_t v = 0; v < n; ++v) {
-            const std::uint16_t* j = &c.joints[4 * v];
-            const T* w = &c.weights[4 * v];
-            const auto& d0 = c.gdqs[j[0]];
-            glm::tdualquat<T, glm::defaultp> b = d0 * w[0];
-            for (int k = 1; k < 4; ++k) {
-                const auto& d = c.gdqs[j[k]];
-                b = b + d * (glm::dot(d0.real, d.real) < T(0) ? -w[k] : w[k]);
-            }
-            b = glm::normalize(b);
-            const glm::vec<3, T> p(c.pos[v].x, c.pos[v].y, c.pos[v].z);
-            const glm::vec<3, T> nn(c.nrm[v].x, c.nrm[v].y, c.nrm[v].z);
-            const glm::vec<3, T> q = b * p;
-            const glm::vec<3, T> r = b.real * nn;
-            c.out_pos[v] = {q.x, q.y, q.z};
-            c.out_nrm[v] = {r.x, r.y, r.z};
-        }
+        dq_glm_pass<T, Normals>(c, n);
         benchmark::ClobberMemory();
     }
     bench::set_items(state, n);
 }
 
-template <class T> void register_all() {
+// Before timing: gyro's and the GLM loops' positions agree (to 1e-4 of the mesh's scale, float),
+// and so do the DQS normals (LBS normals differ by design: GLM's use the blended 3×3 itself,
+// gyro's its cofactor matrix). A mismatch aborts the run.
+template <class T> void check_agreement() {
+    const std::size_t n = 4096;
+    skin_case<T> a(n), b(n);
+    const auto max_diff = [n](const skin_case<T>& x, const skin_case<T>& y, bool normals) {
+        double d = 0;
+        for (std::size_t v = 0; v < n; ++v) {
+            const auto e = normals ? x.out_nrm[v] - y.out_nrm[v] : x.out_pos[v] - y.out_pos[v];
+            d = std::max(d, static_cast<double>(gyro::length(e)));
+        }
+        return d;
+    };
+    gyro::skin_linear(a.mats.data(), joint_count, a.joints.data(), a.weights.data(), n,
+                      a.pos.data(), a.out_pos.data(), a.nrm.data(), a.out_nrm.data());
+    linear_glm_pass<T, true>(b, n);
+    const double lin = max_diff(a, b, false);
+    gyro::skin_dual_quat(a.dqs.data(), joint_count, a.joints.data(), a.weights.data(), n,
+                         a.pos.data(), a.out_pos.data(), a.nrm.data(), a.out_nrm.data());
+    dq_glm_pass<T, true>(b, n);
+    const double dq = max_diff(a, b, false), dqn = max_diff(a, b, true);
+    if (!(lin < 1e-4 && dq < 1e-4 && dqn < 1e-4)) {
+        std::fprintf(stderr, "skin_bench: gyro and GLM disagree (%g %g %g)\n", lin, dq, dqn);
+        std::abort();
+    }
+}
+
+template <class T, bool Normals> void register_one(const std::string& tail) {
     const std::size_t n = 4096;
     const std::string t = bench::type_name<T>(), s = "/" + std::to_string(n) + "/";
-    bench::add("skin_linear/" + t + s + "gyro",
-               [n](benchmark::State& st) { linear_gyro<T>(st, n); });
-    bench::add("skin_linear/" + t + s + "glm", [n](benchmark::State& st) { linear_glm<T>(st, n); });
-    bench::add("skin_dual_quat/" + t + s + "gyro",
-               [n](benchmark::State& st) { dq_gyro<T>(st, n); });
-    bench::add("skin_dual_quat/" + t + s + "glm", [n](benchmark::State& st) { dq_glm<T>(st, n); });
+    bench::add("skin_linear" + tail + "/" + t + s + "gyro",
+               [n](benchmark::State& st) { linear_gyro<T, Normals>(st, n); });
+    bench::add("skin_linear" + tail + "/" + t + s + "glm",
+               [n](benchmark::State& st) { linear_glm<T, Normals>(st, n); });
+    bench::add("skin_dual_quat" + tail + "/" + t + s + "gyro",
+               [n](benchmark::State& st) { dq_gyro<T, Normals>(st, n); });
+    bench::add("skin_dual_quat" + tail + "/" + t + s + "glm",
+               [n](benchmark::State& st) { dq_glm<T, Normals>(st, n); });
+}
+template <class T> void register_all() {
+    check_agreement<T>();
+    register_one<T, true>("");            // positions and normals
+    register_one<T, false>("_positions"); // positions only
 }
 
 } // namespace
