@@ -162,8 +162,9 @@ template <> struct col_of<double> { using type = col_f64; };
 /// c0 × c1 as u = a·yzx(b) − yzx(a)·b (cross(a, b) = yzx(u)), summed with n's weights before the
 /// one yzx. The fourth lane holds rubbish and is never stored.
 template <class C>
-inline typename C::reg cofactor_normal(typename C::reg c0, typename C::reg c1, typename C::reg c2,
-                                       const typename C::scalar* n) noexcept {
+GYRO_FORCEINLINE typename C::reg cofactor_normal(typename C::reg c0, typename C::reg c1,
+                                                 typename C::reg c2,
+                                                 const typename C::scalar* n) noexcept {
     using reg = typename C::reg;
     const reg r0 = C::yzx(c0), r1 = C::yzx(c1), r2 = C::yzx(c2);
     const reg u12 = C::fmsub(c1, r2, C::mul(r1, c2));
@@ -473,19 +474,48 @@ template <class S> struct dqs_block {
     const dual_quat<T>* dqs;
 
     // x y z of W interleaved vectors.
-    static void load3(const T* p, reg& x, reg& y, reg& z) noexcept {
+    GYRO_FORCEINLINE static void load3(const T* p, reg& x, reg& y, reg& z) noexcept {
         S::split(S::load(p), S::load(p + W), S::load(p + 2 * W), x, y, z);
     }
-    static void store3(T* p, reg x, reg y, reg z) noexcept {
+    GYRO_FORCEINLINE static void store3(T* p, reg x, reg y, reg z) noexcept {
         reg a, b, c;
         S::merge(x, y, z, a, b, c);
         S::store(p, a);
         S::store(p + W, b);
         S::store(p + 2 * W, c);
     }
-    static reg dot4(const reg (&a)[4], const reg (&b)[4]) noexcept {
+    GYRO_FORCEINLINE static reg dot4(const reg (&a)[4], const reg (&b)[4]) noexcept {
         return S::add(S::fmadd(a[3], b[3], S::mul(a[0], b[0])),
                       S::fmadd(a[1], b[1], S::mul(a[2], b[2])));
+    }
+
+    // The slot-k dual quaternions of the W vertices, transposed. Forced inline, like add_slot: GCC
+    // -O2 would keep them as calls, with the register arrays in memory.
+    template <class Index>
+    GYRO_FORCEINLINE void slot(const Index* j, std::size_t k, const T** rows, reg (&rk)[4],
+                               reg (&dk)[4]) const noexcept {
+        for (std::size_t i = 0; i < W; ++i)
+            rows[i] = reinterpret_cast<const T*>(dqs + static_cast<std::size_t>(j[4 * i + k]));
+        S::soa4(rows, rk);
+        for (std::size_t i = 0; i < W; ++i)
+            rows[i] += 4; // the dual part
+        S::soa4(rows, dk);
+    }
+    // r += s·rₖ, d += s·dₖ with s = ±wₖ, the sign that brings slot k into slot 0's hemisphere.
+    template <class Index>
+    GYRO_FORCEINLINE void add_slot(const Index* j, std::size_t k, const T** rows, reg wk,
+                                   const reg (&r0)[4], reg (&r)[4], reg (&d)[4]) const noexcept {
+        reg rk[4], dk[4];
+        slot(j, k, rows, rk, dk);
+        const reg s = S::flip_if_negative(wk, dot4(r0, rk));
+        r[0] = S::fmadd(s, rk[0], r[0]);
+        r[1] = S::fmadd(s, rk[1], r[1]);
+        r[2] = S::fmadd(s, rk[2], r[2]);
+        r[3] = S::fmadd(s, rk[3], r[3]);
+        d[0] = S::fmadd(s, dk[0], d[0]);
+        d[1] = S::fmadd(s, dk[1], d[1]);
+        d[2] = S::fmadd(s, dk[2], d[2]);
+        d[3] = S::fmadd(s, dk[3], d[3]);
     }
 
     template <class Index>
@@ -496,29 +526,19 @@ template <class S> struct dqs_block {
         for (std::size_t i = 0; i < W; ++i)
             rows[i] = w + 4 * i;
         S::soa4(rows, wt);
-        for (int k = 0; k < 4; ++k) {
-            reg rk[4], dk[4];
-            for (std::size_t i = 0; i < W; ++i)
-                rows[i] = reinterpret_cast<const T*>(
-                    dqs + static_cast<std::size_t>(j[4 * i + std::size_t(k)]));
-            S::soa4(rows, rk);
-            for (std::size_t i = 0; i < W; ++i)
-                rows[i] += 4; // the dual part
-            S::soa4(rows, dk);
-            if (k == 0) {
-                for (int c = 0; c < 4; ++c) {
-                    r0[c] = rk[c];
-                    r[c] = S::mul(wt[0], rk[c]);
-                    d[c] = S::mul(wt[0], dk[c]);
-                }
-            } else {
-                const reg s = S::flip_if_negative(wt[k], dot4(r0, rk));
-                for (int c = 0; c < 4; ++c) {
-                    r[c] = S::fmadd(s, rk[c], r[c]);
-                    d[c] = S::fmadd(s, dk[c], d[c]);
-                }
-            }
-        }
+        reg d0[4];
+        slot(j, 0, rows, r0, d0);
+        r[0] = S::mul(wt[0], r0[0]);
+        r[1] = S::mul(wt[0], r0[1]);
+        r[2] = S::mul(wt[0], r0[2]);
+        r[3] = S::mul(wt[0], r0[3]);
+        d[0] = S::mul(wt[0], d0[0]);
+        d[1] = S::mul(wt[0], d0[1]);
+        d[2] = S::mul(wt[0], d0[2]);
+        d[3] = S::mul(wt[0], d0[3]);
+        add_slot(j, 1, rows, wt[1], r0, r, d);
+        add_slot(j, 2, rows, wt[2], r0, r, d);
+        add_slot(j, 3, rows, wt[3], r0, r, d);
         // r, d: x y z w. ‖r‖², to_matrix(r) = ‖r‖²·R, t = 2·vec(d·r̄).
         const reg x = r[0], y = r[1], z = r[2], rw = r[3];
         const reg inv = S::div(S::set1(T(1)), dot4(r, r));
