@@ -2,8 +2,7 @@
 // target has it) or AVX-512F, chosen at compile time from the target macros like batch.hpp's
 // (GYRO_BATCH_SCALAR skips this header, GYRO_BATCH_NO_AVX512 stops at AVX2).
 //
-// Linear blend skinning, one vertex at a time (independent vertices overlap in the out-of-order
-// core):
+// Linear blend skinning, four vertices per block:
 // - AVX-512, float: a whole mat4 is one register, so the blend Σ wₖ·Mₖ is one multiply and three
 //   multiply-adds; A·(p, 1) is one multiply by (px px px px py … 1 1 1 1) and a sum of the four
 //   128-bit lanes (each lane one column). Four vertices per step share the lane sums (a 4×4
@@ -11,7 +10,8 @@
 //   products of lane-rotated copies of the blended matrix, in the same registers.
 // - Otherwise: one matrix column per register (float: 4 lanes of 128 bits; double: 256 bits, or
 //   two 128-bit halves with SSE2), 16 multiply-adds for the blend, three for the position, the
-//   cofactor columns as cross products of lane-rotated columns.
+//   cofactor columns as cross products of lane-rotated columns; the four normals' squared lengths
+//   packed into one register for one square root and one division.
 // Dual-quaternion skinning, W vertices at a time (structure of arrays: W = the register's lanes,
 // with AVX-512 the AVX2 registers): each joint slot's W dual quaternions and the W weight
 // quadruples are transposed into 8 + 4 registers (4×4 transposes), then the hemisphere signs,
