@@ -389,11 +389,11 @@ struct dqs_avx2_f32 : avx2_f32 {
         const reg neg = _mm256_cmp_ps(d, _mm256_setzero_ps(), _CMP_LT_OQ);
         return _mm256_xor_ps(w, _mm256_and_ps(neg, _mm256_set1_ps(-0.0f)));
     }
-    static void soa4(const float* const* r, reg (&o)[4]) noexcept {
+    template <class Row> GYRO_FORCEINLINE static void soa4(Row r, reg (&o)[4]) noexcept {
         reg a[4];
-        for (int i = 0; i < 4; ++i)
-            a[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(r[i])),
-                                        _mm_loadu_ps(r[i + 4]), 1);
+        for (std::size_t i = 0; i < 4; ++i)
+            a[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(r(i))),
+                                        _mm_loadu_ps(r(i + 4)), 1);
         const reg t0 = _mm256_unpacklo_ps(a[0], a[1]), t1 = _mm256_unpacklo_ps(a[2], a[3]);
         const reg t2 = _mm256_unpackhi_ps(a[0], a[1]), t3 = _mm256_unpackhi_ps(a[2], a[3]);
         o[0] = _mm256_shuffle_ps(t0, t1, _MM_SHUFFLE(1, 0, 1, 0));
@@ -413,9 +413,9 @@ struct dqs_avx2_f64 : avx2_f64 {
     static reg pair(const double* lo, const double* hi) noexcept {
         return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(lo)), _mm_loadu_pd(hi), 1);
     }
-    static void soa4(const double* const* r, reg (&o)[4]) noexcept {
-        const reg a = pair(r[0], r[2]), b = pair(r[1], r[3]);                 // xy of 0 2, of 1 3
-        const reg c = pair(r[0] + 2, r[2] + 2), d = pair(r[1] + 2, r[3] + 2); // zw
+    template <class Row> GYRO_FORCEINLINE static void soa4(Row r, reg (&o)[4]) noexcept {
+        const reg a = pair(r(0), r(2)), b = pair(r(1), r(3));                 // xy of 0 2, of 1 3
+        const reg c = pair(r(0) + 2, r(2) + 2), d = pair(r(1) + 2, r(3) + 2); // zw
         o[0] = _mm256_unpacklo_pd(a, b);
         o[1] = _mm256_unpackhi_pd(a, b);
         o[2] = _mm256_unpacklo_pd(c, d);
@@ -431,9 +431,9 @@ struct dqs_sse2_f32 : sse2_f32 {
     static reg flip_if_negative(reg w, reg d) noexcept {
         return _mm_xor_ps(w, _mm_and_ps(_mm_cmplt_ps(d, _mm_setzero_ps()), _mm_set1_ps(-0.0f)));
     }
-    static void soa4(const float* const* r, reg (&o)[4]) noexcept {
-        const reg a0 = _mm_loadu_ps(r[0]), a1 = _mm_loadu_ps(r[1]);
-        const reg a2 = _mm_loadu_ps(r[2]), a3 = _mm_loadu_ps(r[3]);
+    template <class Row> GYRO_FORCEINLINE static void soa4(Row r, reg (&o)[4]) noexcept {
+        const reg a0 = _mm_loadu_ps(r(0)), a1 = _mm_loadu_ps(r(1));
+        const reg a2 = _mm_loadu_ps(r(2)), a3 = _mm_loadu_ps(r(3));
         const reg t0 = _mm_unpacklo_ps(a0, a1), t1 = _mm_unpacklo_ps(a2, a3);
         const reg t2 = _mm_unpackhi_ps(a0, a1), t3 = _mm_unpackhi_ps(a2, a3);
         o[0] = _mm_movelh_ps(t0, t1);
@@ -449,9 +449,9 @@ struct dqs_sse2_f64 : sse2_f64 {
     static reg flip_if_negative(reg w, reg d) noexcept {
         return _mm_xor_pd(w, _mm_and_pd(_mm_cmplt_pd(d, _mm_setzero_pd()), _mm_set1_pd(-0.0)));
     }
-    static void soa4(const double* const* r, reg (&o)[4]) noexcept {
-        const reg a = _mm_loadu_pd(r[0]), b = _mm_loadu_pd(r[1]);
-        const reg c = _mm_loadu_pd(r[0] + 2), d = _mm_loadu_pd(r[1] + 2);
+    template <class Row> GYRO_FORCEINLINE static void soa4(Row r, reg (&o)[4]) noexcept {
+        const reg a = _mm_loadu_pd(r(0)), b = _mm_loadu_pd(r(1));
+        const reg c = _mm_loadu_pd(r(0) + 2), d = _mm_loadu_pd(r(1) + 2);
         o[0] = _mm_unpacklo_pd(a, b);
         o[1] = _mm_unpackhi_pd(a, b);
         o[2] = _mm_unpacklo_pd(c, d);
@@ -492,21 +492,28 @@ template <class S> struct dqs_block {
     // The slot-k dual quaternions of the W vertices, transposed. Forced inline, like add_slot: GCC
     // -O2 would keep them as calls, with the register arrays in memory.
     template <class Index>
-    GYRO_FORCEINLINE void slot(const Index* j, std::size_t k, const T** rows, reg (&rk)[4],
+    GYRO_FORCEINLINE void slot(const Index* j, std::size_t k, reg (&rk)[4],
                                reg (&dk)[4]) const noexcept {
-        for (std::size_t i = 0; i < W; ++i)
-            rows[i] = reinterpret_cast<const T*>(dqs + static_cast<std::size_t>(j[4 * i + k]));
-        S::soa4(rows, rk);
-        for (std::size_t i = 0; i < W; ++i)
-            rows[i] += 4; // the dual part
-        S::soa4(rows, dk);
+        // The addresses computed where they are used (an array of them, GCC -O2 builds with
+        // vector integer instructions and moves to general registers one by one: slow).
+        const dual_quat<T>* q = dqs;
+        S::soa4(
+            [q, j, k](std::size_t i) noexcept {
+                return reinterpret_cast<const T*>(q + static_cast<std::size_t>(j[4 * i + k]));
+            },
+            rk);
+        S::soa4(
+            [q, j, k](std::size_t i) noexcept {
+                return reinterpret_cast<const T*>(q + static_cast<std::size_t>(j[4 * i + k])) + 4;
+            },
+            dk); // the dual parts
     }
     // r += s·rₖ, d += s·dₖ with s = ±wₖ, the sign that brings slot k into slot 0's hemisphere.
     template <class Index>
-    GYRO_FORCEINLINE void add_slot(const Index* j, std::size_t k, const T** rows, reg wk,
-                                   const reg (&r0)[4], reg (&r)[4], reg (&d)[4]) const noexcept {
+    GYRO_FORCEINLINE void add_slot(const Index* j, std::size_t k, reg wk, const reg (&r0)[4],
+                                   reg (&r)[4], reg (&d)[4]) const noexcept {
         reg rk[4], dk[4];
-        slot(j, k, rows, rk, dk);
+        slot(j, k, rk, dk);
         const reg s = S::flip_if_negative(wk, dot4(r0, rk));
         r[0] = S::fmadd(s, rk[0], r[0]);
         r[1] = S::fmadd(s, rk[1], r[1]);
@@ -521,13 +528,10 @@ template <class S> struct dqs_block {
     template <class Index>
     void operator()(const Index* j, const T* w, const T* p, T* o, const T* pn,
                     T* on) const noexcept {
-        const T* rows[W];
         reg wt[4], r0[4], r[4], d[4];
-        for (std::size_t i = 0; i < W; ++i)
-            rows[i] = w + 4 * i;
-        S::soa4(rows, wt);
+        S::soa4([w](std::size_t i) noexcept { return w + 4 * i; }, wt);
         reg d0[4];
-        slot(j, 0, rows, r0, d0);
+        slot(j, 0, r0, d0);
         r[0] = S::mul(wt[0], r0[0]);
         r[1] = S::mul(wt[0], r0[1]);
         r[2] = S::mul(wt[0], r0[2]);
@@ -536,9 +540,9 @@ template <class S> struct dqs_block {
         d[1] = S::mul(wt[0], d0[1]);
         d[2] = S::mul(wt[0], d0[2]);
         d[3] = S::mul(wt[0], d0[3]);
-        add_slot(j, 1, rows, wt[1], r0, r, d);
-        add_slot(j, 2, rows, wt[2], r0, r, d);
-        add_slot(j, 3, rows, wt[3], r0, r, d);
+        add_slot(j, 1, wt[1], r0, r, d);
+        add_slot(j, 2, wt[2], r0, r, d);
+        add_slot(j, 3, wt[3], r0, r, d);
         // r, d: x y z w. ‖r‖², to_matrix(r) = ‖r‖²·R, t = 2·vec(d·r̄).
         const reg x = r[0], y = r[1], z = r[2], rw = r[3];
         const reg inv = S::div(S::set1(T(1)), dot4(r, r));
