@@ -181,6 +181,14 @@ template <class C, bool Normals, class Index> struct lbs_columns {
     using reg = typename C::reg;
     const mat4<T>* mats;
 
+    // Column i of Σ wₖ·Mₖ (m0…m3 point to the column in each matrix).
+    GYRO_FORCEINLINE static reg column(reg w0, reg w1, reg w2, reg w3, const T* m0, const T* m1,
+                                       const T* m2, const T* m3) noexcept {
+        return C::fmadd(
+            w3, C::load(m3),
+            C::fmadd(w2, C::load(m2), C::fmadd(w1, C::load(m1), C::mul(w0, C::load(m0)))));
+    }
+
     void operator()(const Index* joints4, const T* weights4, const T* pos, T* out, const T* nrm,
                     T* out_nrm) const noexcept {
         reg m[4];
@@ -193,18 +201,17 @@ template <class C, bool Normals, class Index> struct lbs_columns {
             const T* m3 = mats[static_cast<std::size_t>(j[3])].e;
             const reg w0 = C::set1(w[0]), w1 = C::set1(w[1]), w2 = C::set1(w[2]);
             const reg w3 = C::set1(w[3]);
-            reg c[4];
-            for (int i = 0; i < 4; ++i)
-                c[i] = C::fmadd(
-                    w3, C::load(m3 + 4 * i),
-                    C::fmadd(w2, C::load(m2 + 4 * i),
-                             C::fmadd(w1, C::load(m1 + 4 * i), C::mul(w0, C::load(m0 + 4 * i)))));
+            // Written out, not as a loop over a register array: GCC -O2 keeps such loops, with
+            // the registers in memory.
+            const reg c0 = column(w0, w1, w2, w3, m0, m1, m2, m3);
+            const reg c1 = column(w0, w1, w2, w3, m0 + 4, m1 + 4, m2 + 4, m3 + 4);
+            const reg c2 = column(w0, w1, w2, w3, m0 + 8, m1 + 8, m2 + 8, m3 + 8);
+            const reg c3 = column(w0, w1, w2, w3, m0 + 12, m1 + 12, m2 + 12, m3 + 12);
             const T* p = pos + 3 * v;
-            const reg r =
-                C::fmadd(c[2], C::set1(p[2]),
-                         C::fmadd(c[1], C::set1(p[1]), C::fmadd(c[0], C::set1(p[0]), c[3])));
+            const reg r = C::fmadd(c2, C::set1(p[2]),
+                                   C::fmadd(c1, C::set1(p[1]), C::fmadd(c0, C::set1(p[0]), c3)));
             C::store3(out + 3 * v, r, v < 3); // the fourth scalar: the next vertex's, stored later
-            if constexpr (Normals) m[v] = cofactor_normal<C>(c[0], c[1], c[2], nrm + 3 * v);
+            if constexpr (Normals) m[v] = cofactor_normal<C>(c0, c1, c2, nrm + 3 * v);
         }
         if constexpr (Normals) {
             const reg inv =
