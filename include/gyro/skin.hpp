@@ -121,9 +121,9 @@ inline void skin_linear(const mat4<T>* joint_matrices, std::size_t joint_count,
                         const Index* joints4, const T* weights4, std::size_t vertex_count,
                         const vec3<T>* positions, vec3<T>* out_positions,
                         const vec3<T>* normals = nullptr, vec3<T>* out_normals = nullptr) noexcept {
-    const bool with_normals = normals != nullptr && out_normals != nullptr;
 #if defined(GYRO_SKIN_HAVE_SIMD)
     if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+        const bool with_normals = normals != nullptr && out_normals != nullptr;
         for (std::size_t v = 0; v < vertex_count; ++v)
             GYRO_ASSERT(detail::valid_joints(joints4 + 4 * v, joint_count),
                         "skin_linear: joint index out of range");
@@ -189,9 +189,9 @@ inline void skin_dual_quat(const dual_quat<T>* joint_dqs, std::size_t joint_coun
                            const vec3<T>* positions, vec3<T>* out_positions,
                            const vec3<T>* normals = nullptr,
                            vec3<T>* out_normals = nullptr) noexcept {
-    const bool with_normals = normals != nullptr && out_normals != nullptr;
 #if defined(GYRO_SKIN_HAVE_SIMD)
     if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+        const bool with_normals = normals != nullptr && out_normals != nullptr;
         for (std::size_t v = 0; v < vertex_count; ++v)
             GYRO_ASSERT(detail::valid_joints(joints4 + 4 * v, joint_count),
                         "skin_dual_quat: joint index out of range");

@@ -47,8 +47,8 @@ int main() {
         }
         const isa_mix::report r = u.report();
         std::printf("unit %-8s namespace gyro::%-20s batch_isa() = %-7s (expected %s), worst "
-                    "error %.2f eps\n",
-                    r.unit, r.ns, r.isa, r.expected, r.worst_eps);
+                    "error %.2f eps, skinning %.2f eps from the scalar loops\n",
+                    r.unit, r.ns, r.isa, r.expected, r.worst_eps, r.skin_eps);
         if (!same(r.isa, r.expected)) {
             std::printf("FAIL unit %s runs the %s path, its flags select %s\n", r.unit, r.isa,
                         r.expected);
@@ -56,6 +56,11 @@ int main() {
         }
         if (!(r.worst_eps <= 3.0)) { // the batch functions' bound (3ε of ‖v‖)
             std::printf("FAIL unit %s: error %.2f eps > 3 eps\n", r.unit, r.worst_eps);
+            ++failures;
+        }
+        if (!(r.skin_eps <= 32.0)) { // twice the skinning bounds: both within 16ε of the exact
+            std::printf("FAIL unit %s: skinning %.2f eps from the scalar loops > 32 eps\n", r.unit,
+                        r.skin_eps);
             ++failures;
         }
         ran.push_back(r);
@@ -73,7 +78,8 @@ int main() {
                             ran[j].unit, ran[i].ns);
                 ++failures;
             }
-            if (ran[i].rotate == ran[j].rotate || ran[i].batch_isa == ran[j].batch_isa) {
+            if (ran[i].rotate == ran[j].rotate || ran[i].batch_isa == ran[j].batch_isa ||
+                ran[i].skin_linear == ran[j].skin_linear) {
                 std::printf("FAIL units %s and %s share the batch code (one address)\n",
                             ran[i].unit, ran[j].unit);
                 ++failures;

@@ -2,13 +2,17 @@
 // (default flags; GYRO_BATCH_SCALAR; -mavx2 -mfma; -march=native). It reports the addresses of
 // its gyro::rotate<float> and gyro::batch_isa: taking an address emits the function under its
 // mangled name, so if two units shared names for different bodies, the linker would keep one
-// and the addresses would be equal (and a unit could run another unit's instructions).
+// and the addresses would be equal (and a unit could run another unit's instructions). The same
+// for gyro::skin_linear<float, std::uint16_t> (skin.hpp: in the same inline namespace), whose
+// results and skin_dual_quat's are compared with the scalar loops of the same unit.
 #include <gyro/batch.hpp>
+#include <gyro/skin.hpp>
 
 #include "isa_mix.hpp"
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 
 #define ISA_MIX_STR2(x) #x
@@ -70,6 +74,50 @@ void unit_quat(double w, double x, double y, double z, double out[4], gyro::quat
         out[k] = k == 0 ? double(f.w) : k == 1 ? double(f.x) : k == 2 ? double(f.y) : double(f.z);
 }
 
+/// skin_linear and skin_dual_quat (the unit's paths) against the scalar loops on a small rig:
+/// the worst distance in float ε of ‖p‖ + max ‖t‖ (positions; normals in ε).
+double skin_error_eps() {
+    using gyro::vec3;
+    constexpr std::size_t n = 45, joints = 3;
+    gyro::mat4<float> mats[joints];
+    gyro::dual_quat<float> dqs[joints];
+    for (std::size_t j = 0; j < joints; ++j) {
+        const float t = static_cast<float>(j);
+        const auto q =
+            gyro::normalize(gyro::quat<float>::from_wxyz(1.0f, 0.2f * t, -0.3f, 0.1f * t));
+        const auto r = gyro::rigid<float>::from_rotation_translation(q, {0.5f * t, -0.25f, 0.125f});
+        mats[j] = to_matrix4(r);
+        dqs[j] = from_rigid(r);
+    }
+    std::uint16_t idx[4 * n];
+    float w[4 * n];
+    vec3<float> p[n], nrm[n], o[4][n], on[4][n];
+    for (std::size_t v = 0; v < n; ++v) {
+        const double t = static_cast<double>(v);
+        p[v] = vec3<float>{float(1.5 - 0.05 * t), float(0.125 * std::cos(t)), float(std::sin(t))};
+        nrm[v] = gyro::normalize(vec3<float>{float(std::cos(t)), 0.5f, float(std::sin(t))});
+        const float wv[4] = {0.4f, 0.3f, 0.2f, 0.1f};
+        for (std::size_t k = 0; k < 4; ++k) {
+            idx[4 * v + k] = static_cast<std::uint16_t>((v + k) % joints);
+            w[4 * v + k] = wv[k];
+        }
+    }
+    gyro::skin_linear(mats, joints, idx, w, n, p, o[0], nrm, on[0]);
+    gyro::detail::skin_linear_scalar(mats, joints, idx, w, n, p, o[1], nrm, on[1]);
+    gyro::skin_dual_quat(dqs, joints, idx, w, n, p, o[2], nrm, on[2]);
+    gyro::detail::skin_dual_quat_scalar(dqs, joints, idx, w, n, p, o[3], nrm, on[3]);
+    double worst = 0;
+    const double eps = double(std::numeric_limits<float>::epsilon());
+    for (std::size_t v = 0; v < n; ++v) {
+        const double scale = double(gyro::length(p[v])) + 1.2; // max ‖t‖ < 1.2
+        for (int m = 0; m < 4; m += 2) {
+            worst = std::fmax(worst, double(gyro::length(o[m][v] - o[m + 1][v])) / (scale * eps));
+            worst = std::fmax(worst, double(gyro::length(on[m][v] - on[m + 1][v])) / eps);
+        }
+    }
+    return worst;
+}
+
 } // namespace
 
 namespace isa_mix {
@@ -125,7 +173,9 @@ report ISA_MIX_CAT(report_, ISA_MIX_UNIT)() {
                   expected_isa(),
                   static_cast<rotate_fn>(&gyro::rotate<float>),
                   static_cast<isa_fn>(&gyro::batch_isa),
-                  worst};
+                  worst,
+                  static_cast<skin_fn>(&gyro::skin_linear<float, std::uint16_t>),
+                  skin_error_eps()};
 }
 
 } // namespace isa_mix
