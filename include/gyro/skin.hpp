@@ -127,8 +127,8 @@ inline void skin_linear(const mat4<T>* joint_matrices, std::size_t joint_count,
         for (std::size_t v = 0; v < vertex_count; ++v)
             GYRO_ASSERT(detail::valid_joints(joints4 + 4 * v, joint_count),
                         "skin_linear: joint index out of range");
-        detail::simd::skin_linear(joint_matrices, joints4, weights4, vertex_count, positions,
-                                  out_positions, with_normals ? normals : nullptr,
+        detail::simd::skin_linear(joint_matrices, joint_count, joints4, weights4, vertex_count,
+                                  positions, out_positions, with_normals ? normals : nullptr,
                                   with_normals ? out_normals : nullptr);
         return;
     }

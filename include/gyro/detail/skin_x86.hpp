@@ -179,7 +179,7 @@ GYRO_FORCEINLINE typename C::reg cofactor_normal(typename C::reg c0, typename C:
 template <class C, bool Normals, class Index> struct lbs_columns {
     using T = typename C::scalar;
     using reg = typename C::reg;
-    const mat4<T>* mats;
+    const T* mats; // 16 scalars (a mat4's elements) per joint
 
     // Column i of Σ wₖ·Mₖ (m0…m3 point to the column in each matrix).
     GYRO_FORCEINLINE static reg column(reg w0, reg w1, reg w2, reg w3, const T* m0, const T* m1,
@@ -195,10 +195,10 @@ template <class C, bool Normals, class Index> struct lbs_columns {
         for (std::size_t v = 0; v < 4; ++v) {
             const Index* j = joints4 + 4 * v;
             const T* w = weights4 + 4 * v;
-            const T* m0 = mats[static_cast<std::size_t>(j[0])].e;
-            const T* m1 = mats[static_cast<std::size_t>(j[1])].e;
-            const T* m2 = mats[static_cast<std::size_t>(j[2])].e;
-            const T* m3 = mats[static_cast<std::size_t>(j[3])].e;
+            const T* m0 = mats + 16 * static_cast<std::size_t>(j[0]);
+            const T* m1 = mats + 16 * static_cast<std::size_t>(j[1]);
+            const T* m2 = mats + 16 * static_cast<std::size_t>(j[2]);
+            const T* m3 = mats + 16 * static_cast<std::size_t>(j[3]);
             const reg w0 = C::set1(w[0]), w1 = C::set1(w[1]), w2 = C::set1(w[2]);
             const reg w3 = C::set1(w[3]);
             // Written out, not as a loop over a register array: GCC -O2 keeps such loops, with
@@ -266,8 +266,8 @@ struct lbs_avx512_f32 {
         return perm(i, v);
     }
     template <bool Normals, class Index>
-    static void block(const mat4<float>* mats, const Index* j, const float* w, const float* p,
-                      float* out, const float* nrm, float* out_nrm) noexcept {
+    static void block(const float* mats, const Index* j, const float* w, const float* p, float* out,
+                      const float* nrm, float* out_nrm) noexcept {
         const __m512 ones = _mm512_set1_ps(1.0f);
         const __m512 pp = _mm512_maskz_loadu_ps(__mmask16(0x0FFF), p);
         __m512 nn = _mm512_setzero_ps();
@@ -277,13 +277,13 @@ struct lbs_avx512_f32 {
             const Index* jk = j + 4 * k;
             const float* wk = w + 4 * k;
             __m512 a = _mm512_mul_ps(_mm512_set1_ps(wk[0]),
-                                     _mm512_loadu_ps(mats[static_cast<std::size_t>(jk[0])].e));
+                                     _mm512_loadu_ps(mats + 16 * static_cast<std::size_t>(jk[0])));
             a = _mm512_fmadd_ps(_mm512_set1_ps(wk[1]),
-                                _mm512_loadu_ps(mats[static_cast<std::size_t>(jk[1])].e), a);
+                                _mm512_loadu_ps(mats + 16 * static_cast<std::size_t>(jk[1])), a);
             a = _mm512_fmadd_ps(_mm512_set1_ps(wk[2]),
-                                _mm512_loadu_ps(mats[static_cast<std::size_t>(jk[2])].e), a);
+                                _mm512_loadu_ps(mats + 16 * static_cast<std::size_t>(jk[2])), a);
             a = _mm512_fmadd_ps(_mm512_set1_ps(wk[3]),
-                                _mm512_loadu_ps(mats[static_cast<std::size_t>(jk[3])].e), a);
+                                _mm512_loadu_ps(mats + 16 * static_cast<std::size_t>(jk[3])), a);
             pr[k] = _mm512_mul_ps(a, _mm512_permutex2var_ps(pp, spread_index(k), ones));
             if constexpr (Normals) {
                 // b = c1 c2 c0 ·, c = c2 c0 c1 ·: b × c lane-wise = c1×c2, c2×c0, c0×c1.
@@ -345,16 +345,11 @@ inline void blocks_padded(const Index* joints4, const T* weights4, std::size_t n
     }
 }
 
+// mats: 16 scalars per joint.
 template <class T, class Index>
-inline void skin_linear(const mat4<T>* mats, const Index* joints4, const T* weights4, std::size_t n,
-                        const vec3<T>* vpos, vec3<T>* vout, const vec3<T>* vnrm,
-                        vec3<T>* vout_nrm) noexcept {
-    static_assert(sizeof(vec3<T>) == 3 * sizeof(T), "vec3<T> must be three packed scalars");
-    static_assert(sizeof(mat4<T>) == 16 * sizeof(T), "mat4<T> must be 16 packed scalars");
-    const T* pos = reinterpret_cast<const T*>(vpos);
-    T* out = reinterpret_cast<T*>(vout);
-    const T* nrm = reinterpret_cast<const T*>(vnrm);
-    T* out_nrm = reinterpret_cast<T*>(vout_nrm);
+inline void skin_linear_kernels(const T* mats, const Index* joints4, const T* weights4,
+                                std::size_t n, const T* pos, T* out, const T* nrm,
+                                T* out_nrm) noexcept {
 #if GYRO_BATCH_X86_LEVEL >= 3
     if constexpr (std::is_same_v<T, float>) {
         if (nrm) {
@@ -380,6 +375,34 @@ inline void skin_linear(const mat4<T>* mats, const Index* joints4, const T* weig
     else
         blocks_padded<4>(joints4, weights4, n, pos, out, nrm, out_nrm,
                          lbs_columns<C, false, Index>{mats});
+}
+
+/// Joint matrices up to this many bytes in all are copied to a 64-byte-aligned buffer on the
+/// stack first when they are not so aligned and there are enough vertices to repay the copy:
+/// loads of matrix columns that straddle two cache lines cost about twice as much.
+inline constexpr std::size_t skin_copy_bytes = 16384;
+
+template <class T, class Index>
+inline void skin_linear(const mat4<T>* joint_mats, std::size_t joint_count, const Index* joints4,
+                        const T* weights4, std::size_t n, const vec3<T>* vpos, vec3<T>* vout,
+                        const vec3<T>* vnrm, vec3<T>* vout_nrm) noexcept {
+    static_assert(sizeof(vec3<T>) == 3 * sizeof(T), "vec3<T> must be three packed scalars");
+    static_assert(sizeof(mat4<T>) == 16 * sizeof(T), "mat4<T> must be 16 packed scalars");
+    const T* mats = reinterpret_cast<const T*>(joint_mats); // not &joint_mats->e[0]: may be null
+    const T* pos = reinterpret_cast<const T*>(vpos);
+    T* out = reinterpret_cast<T*>(vout);
+    const T* nrm = reinterpret_cast<const T*>(vnrm);
+    T* out_nrm = reinterpret_cast<T*>(vout_nrm);
+    if (reinterpret_cast<std::uintptr_t>(mats) % 64 != 0 &&
+        joint_count <= skin_copy_bytes / (16 * sizeof(T)) && n >= 4 * joint_count) {
+        alignas(64) T local[skin_copy_bytes / sizeof(T)];
+        for (std::size_t i = 0; i < 16 * joint_count; ++i)
+            local[i] = mats[i];
+        skin_linear_kernels(static_cast<const T*>(local), joints4, weights4, n, pos, out, nrm,
+                            out_nrm);
+        return;
+    }
+    skin_linear_kernels(mats, joints4, weights4, n, pos, out, nrm, out_nrm);
 }
 
 // ---- dual-quaternion skinning: W vertices per block, lane-wise -----------------------------------
