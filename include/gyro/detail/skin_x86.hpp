@@ -17,6 +17,9 @@
 // quadruples are transposed into 8 + 4 registers (4×4 transposes), then the hemisphere signs,
 // the blend, the rotation matrix, the translation and both transforms are plain lane-wise
 // arithmetic; positions and normals go through batch_x86.hpp's split/merge of interleaved x y z.
+// LBS copies the joint matrices to a 64-byte-aligned stack buffer first when they are not so
+// aligned, fit in skin_copy_bytes and there are at least four vertices per joint (columns that
+// straddle two cache lines are loaded twice as slowly).
 // Tails (fewer than W vertices left) run the same block on local copies padded with the last
 // vertex, so nothing beyond the arrays is read or written and every vertex gets the same
 // arithmetic wherever it sits.
