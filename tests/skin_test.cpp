@@ -7,7 +7,8 @@
 //   where LBS collapses (the candy wrapper); normals come out unit.
 // - The SIMD paths (float, double) against the scalar loops detail::skin_*_scalar: every vertex
 //   count from 0 to 40 and a few larger (tails of every length), normals on and off, joint indices
-//   of type uint8_t, uint16_t and int, a vertex with vanishing weights among the others.
+//   of type uint8_t, uint16_t and int, a vertex with vanishing weights among the others, joint
+//   matrices 64-byte aligned and not (the LBS kernels read them in place or from an aligned copy).
 #include <gyro/interop/glm.hpp>
 #include <gyro/skin.hpp>
 
@@ -26,6 +27,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <vector>
 
 namespace {
@@ -215,7 +217,21 @@ TYPED_TEST(Skin, skinning_is_accurate_against_the_reference) {
 // agree to twice that; normals to 32ε (unit vectors). Counts 0…40 and 61, 128, 257: every tail
 // length of every kernel width. Vertex 5 (where present) has all four weights 0: position 0 and NaN
 // normal for LBS, NaN everything for DQS, on both paths; its neighbours are unaffected.
-template <class T, class Index> void check_simd_against_scalar(std::uint64_t seed) {
+/// The six joint matrices of a mesh, placed `offset` bytes past a 64-byte boundary: 0 (aligned:
+/// the SIMD LBS reads them in place) and 16 (not: it copies them to an aligned buffer first when
+/// there are at least four vertices per joint) — both paths run.
+template <class T> struct placed_matrices {
+    alignas(64) unsigned char bytes[6 * sizeof(mat4<T>) + 64];
+    mat4<T>* at = nullptr;
+    placed_matrices(const std::vector<mat4<T>>& m, std::size_t offset) {
+        at = reinterpret_cast<mat4<T>*>(bytes + offset);
+        for (std::size_t j = 0; j < 6; ++j)
+            new (bytes + offset + j * sizeof(mat4<T>)) mat4<T>(m[j]);
+    }
+};
+
+template <class T, class Index>
+void check_simd_against_scalar(std::uint64_t seed, std::size_t matrix_offset) {
     std::vector<std::size_t> counts;
     for (std::size_t n = 0; n <= 40; ++n)
         counts.push_back(n);
@@ -234,11 +250,12 @@ template <class T, class Index> void check_simd_against_scalar(std::uint64_t see
         std::vector<vec3<T>> p1(n), n1(n), p2(n), n2(n), p3(n), p4(n), n4(n), p5(n);
         const vec3<T>* pos = m.positions.data();
         const vec3<T>* nrm = m.normals.data();
-        gyro::skin_linear(m.matrices.data(), 6, joints.data(), m.weights.data(), n, pos, p1.data(),
-                          nrm, n1.data());
+        const placed_matrices<T> mats(m.matrices, matrix_offset);
+        gyro::skin_linear(mats.at, 6, joints.data(), m.weights.data(), n, pos, p1.data(), nrm,
+                          n1.data());
         gyro::detail::skin_linear_scalar(m.matrices.data(), 6, joints.data(), m.weights.data(), n,
                                          pos, p2.data(), nrm, n2.data());
-        gyro::skin_linear(m.matrices.data(), 6, joints.data(), m.weights.data(), n, pos, p3.data());
+        gyro::skin_linear(mats.at, 6, joints.data(), m.weights.data(), n, pos, p3.data());
         gyro::skin_dual_quat(m.dqs.data(), 6, joints.data(), m.weights.data(), n, pos, p4.data(),
                              nrm, n4.data());
         gyro::skin_dual_quat(m.dqs.data(), 6, joints.data(), m.weights.data(), n, pos, p5.data());
@@ -268,9 +285,11 @@ template <class T, class Index> void check_simd_against_scalar(std::uint64_t see
 
 TYPED_TEST(Skin, simd_paths_agree_with_the_scalar_loops_for_every_count_and_index_type) {
     using T = TypeParam;
-    check_simd_against_scalar<T, std::uint8_t>(80);
-    check_simd_against_scalar<T, std::uint16_t>(81);
-    check_simd_against_scalar<T, int>(82);
+    for (std::size_t offset : {std::size_t(0), std::size_t(16)}) {
+        check_simd_against_scalar<T, std::uint8_t>(80, offset);
+        check_simd_against_scalar<T, std::uint16_t>(81, offset);
+        check_simd_against_scalar<T, int>(82, offset);
+    }
 }
 
 TYPED_TEST(SkinGlm, skinning_agrees_with_the_same_loops_written_with_glm) {
