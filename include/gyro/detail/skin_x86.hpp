@@ -44,7 +44,8 @@ inline namespace GYRO_BATCH_ISA_NS { // see batch_isa.hpp
 // ---- one 4-vector (a matrix column) per register -----------------------------------------------
 // Each C has: scalar, reg, load (4 scalars), set1, mul, add, fmadd(a, b, c) = a·b + c,
 // fmsub(a, b, c) = a·b − c, yzx (lanes x y z w → y z x w), sum3 (x + y + z in the first lane),
-// pack4 (the first lanes of four registers), lane<K> (lane K in every lane), sqrt, div, store3 (x y z; `four`: may write a fourth scalar, which belongs to the next vertex).
+// pack4 (the first lanes of four registers), lane<K> (lane K in every lane), fourths(a, b, c)
+// (a.w b.w c.w c.w), sqrt, div, store3 (x y z; `four`: may write a fourth scalar, which belongs to the next vertex).
 
 struct col_f32 {
     using scalar = float;
@@ -69,6 +70,11 @@ struct col_f32 {
         return _mm_movelh_ps(_mm_unpacklo_ps(a, b), _mm_unpacklo_ps(c, d));
     }
     template <int K> static reg lane(reg a) noexcept { return _mm_shuffle_ps(a, a, K * 0x55); }
+    // (a.w, b.w, c.w, c.w)
+    static reg fourths(reg a, reg b, reg c) noexcept {
+        return _mm_shuffle_ps(_mm_unpackhi_ps(a, b), _mm_unpackhi_ps(c, c),
+                              _MM_SHUFFLE(3, 2, 3, 2));
+    }
     static reg sqrt(reg a) noexcept { return _mm_sqrt_ps(a); }
     static reg div(reg a, reg b) noexcept { return _mm_div_ps(a, b); }
     static void store3(float* p, reg v, bool four) noexcept {
@@ -105,6 +111,9 @@ struct col_f64 {
         return _mm256_permute2f128_pd(_mm256_unpacklo_pd(a, b), _mm256_unpacklo_pd(c, d), 0x20);
     }
     template <int K> static reg lane(reg a) noexcept { return _mm256_permute4x64_pd(a, K * 0x55); }
+    static reg fourths(reg a, reg b, reg c) noexcept {
+        return _mm256_permute2f128_pd(_mm256_unpackhi_pd(a, b), _mm256_unpackhi_pd(c, c), 0x31);
+    }
     static reg sqrt(reg a) noexcept { return _mm256_sqrt_pd(a); }
     static reg div(reg a, reg b) noexcept { return _mm256_div_pd(a, b); }
     static void store3(double* p, reg v, bool) noexcept {
@@ -140,6 +149,9 @@ struct col_f64 {
     }
     static reg pack4(reg a, reg b, reg c, reg d) noexcept {
         return {_mm_unpacklo_pd(a.xy, b.xy), _mm_unpacklo_pd(c.xy, d.xy)};
+    }
+    static reg fourths(reg a, reg b, reg c) noexcept {
+        return {_mm_unpackhi_pd(a.zw, b.zw), _mm_unpackhi_pd(c.zw, c.zw)};
     }
     template <int K> static reg lane(reg a) noexcept {
         const __m128d h = K < 2 ? a.xy : a.zw;
@@ -179,10 +191,14 @@ GYRO_FORCEINLINE typename C::reg cofactor_normal(typename C::reg c0, typename C:
 
 // Four vertices per block: the blends and positions one by one, then the four normals' lengths
 // in one register (one square root and one division for four vertices: both are slow).
-template <class C, bool Normals, class Index> struct lbs_columns {
+// Packed = false: mats holds 16 scalars per joint (a mat4's elements, columns c0 … c3); true: 12,
+// the packed copy (c0.xyz t.x, c1.xyz t.y, c2.xyz t.z): three loads and multiply-adds per joint
+// and column instead of four, the translation gathered from the fourth lanes once per vertex.
+template <class C, bool Normals, class Index, bool Packed> struct lbs_columns {
     using T = typename C::scalar;
     using reg = typename C::reg;
-    const T* mats; // 16 scalars (a mat4's elements) per joint
+    static constexpr std::size_t stride = Packed ? 12 : 16;
+    const T* mats;
 
     // Column i of Σ wₖ·Mₖ (m0…m3 point to the column in each matrix).
     GYRO_FORCEINLINE static reg column(reg w0, reg w1, reg w2, reg w3, const T* m0, const T* m1,
@@ -198,10 +214,10 @@ template <class C, bool Normals, class Index> struct lbs_columns {
         for (std::size_t v = 0; v < 4; ++v) {
             const Index* j = joints4 + 4 * v;
             const T* w = weights4 + 4 * v;
-            const T* m0 = mats + 16 * static_cast<std::size_t>(j[0]);
-            const T* m1 = mats + 16 * static_cast<std::size_t>(j[1]);
-            const T* m2 = mats + 16 * static_cast<std::size_t>(j[2]);
-            const T* m3 = mats + 16 * static_cast<std::size_t>(j[3]);
+            const T* m0 = mats + stride * static_cast<std::size_t>(j[0]);
+            const T* m1 = mats + stride * static_cast<std::size_t>(j[1]);
+            const T* m2 = mats + stride * static_cast<std::size_t>(j[2]);
+            const T* m3 = mats + stride * static_cast<std::size_t>(j[3]);
             const reg w0 = C::set1(w[0]), w1 = C::set1(w[1]), w2 = C::set1(w[2]);
             const reg w3 = C::set1(w[3]);
             // Written out, not as a loop over a register array: GCC -O2 keeps such loops, with
@@ -209,7 +225,11 @@ template <class C, bool Normals, class Index> struct lbs_columns {
             const reg c0 = column(w0, w1, w2, w3, m0, m1, m2, m3);
             const reg c1 = column(w0, w1, w2, w3, m0 + 4, m1 + 4, m2 + 4, m3 + 4);
             const reg c2 = column(w0, w1, w2, w3, m0 + 8, m1 + 8, m2 + 8, m3 + 8);
-            const reg c3 = column(w0, w1, w2, w3, m0 + 12, m1 + 12, m2 + 12, m3 + 12);
+            reg c3;
+            if constexpr (Packed)
+                c3 = C::fourths(c0, c1, c2);
+            else
+                c3 = column(w0, w1, w2, w3, m0 + 12, m1 + 12, m2 + 12, m3 + 12);
             const T* p = pos + 3 * v;
             const reg r = C::fmadd(c2, C::set1(p[2]),
                                    C::fmadd(c1, C::set1(p[1]), C::fmadd(c0, C::set1(p[0]), c3)));
@@ -348,13 +368,13 @@ inline void blocks_padded(const Index* joints4, const T* weights4, std::size_t n
     }
 }
 
-// mats: 16 scalars per joint.
-template <class T, class Index>
+// mats: 16 scalars per joint, or 12 (Packed, see lbs_columns; not for the AVX-512 float kernel).
+template <bool Packed, class T, class Index>
 inline void skin_linear_kernels(const T* mats, const Index* joints4, const T* weights4,
                                 std::size_t n, const T* pos, T* out, const T* nrm,
                                 T* out_nrm) noexcept {
 #if GYRO_BATCH_X86_LEVEL >= 3
-    if constexpr (std::is_same_v<T, float>) {
+    if constexpr (std::is_same_v<T, float> && !Packed) {
         if (nrm) {
             blocks_padded<4>(
                 joints4, weights4, n, pos, out, nrm, out_nrm,
@@ -374,16 +394,27 @@ inline void skin_linear_kernels(const T* mats, const Index* joints4, const T* we
     using C = typename col_of<T>::type;
     if (nrm)
         blocks_padded<4>(joints4, weights4, n, pos, out, nrm, out_nrm,
-                         lbs_columns<C, true, Index>{mats});
+                         lbs_columns<C, true, Index, Packed>{mats});
     else
         blocks_padded<4>(joints4, weights4, n, pos, out, nrm, out_nrm,
-                         lbs_columns<C, false, Index>{mats});
+                         lbs_columns<C, false, Index, Packed>{mats});
 }
 
 /// Joint matrices up to this many bytes in all are copied to a 64-byte-aligned buffer on the
-/// stack first when they are not so aligned and there are enough vertices to repay the copy:
-/// loads of matrix columns that straddle two cache lines cost about twice as much.
+/// stack first when there are enough vertices (four per joint) to repay the copy: with AVX-512 and
+/// float when they are not so aligned (a matrix that straddles two cache lines loads at half
+/// speed); for the column kernels always, packed to 12 scalars per joint (rows 0–2).
 inline constexpr std::size_t skin_copy_bytes = 16384;
+
+/// True when the kernels of this translation unit for T read a whole mat4 per register (AVX-512
+/// float) rather than columns.
+template <class T> constexpr bool skin_whole_matrix() noexcept {
+#if GYRO_BATCH_X86_LEVEL >= 3
+    return std::is_same_v<T, float>;
+#else
+    return false;
+#endif
+}
 
 template <class T, class Index>
 inline void skin_linear(const mat4<T>* joint_mats, std::size_t joint_count, const Index* joints4,
@@ -396,16 +427,30 @@ inline void skin_linear(const mat4<T>* joint_mats, std::size_t joint_count, cons
     T* out = reinterpret_cast<T*>(vout);
     const T* nrm = reinterpret_cast<const T*>(vnrm);
     T* out_nrm = reinterpret_cast<T*>(vout_nrm);
-    if (reinterpret_cast<std::uintptr_t>(mats) % 64 != 0 &&
-        joint_count <= skin_copy_bytes / (16 * sizeof(T)) && n >= 4 * joint_count) {
-        alignas(64) T local[skin_copy_bytes / sizeof(T)];
-        for (std::size_t i = 0; i < 16 * joint_count; ++i)
-            local[i] = mats[i];
-        skin_linear_kernels(static_cast<const T*>(local), joints4, weights4, n, pos, out, nrm,
-                            out_nrm);
+    constexpr std::size_t per_joint = skin_whole_matrix<T>() ? 16 : 12;
+    const bool copy = joint_count <= skin_copy_bytes / (per_joint * sizeof(T)) &&
+                      n >= 4 * joint_count &&
+                      (per_joint == 12 || reinterpret_cast<std::uintptr_t>(mats) % 64 != 0);
+    if (!copy) {
+        skin_linear_kernels<false>(mats, joints4, weights4, n, pos, out, nrm, out_nrm);
         return;
     }
-    skin_linear_kernels(mats, joints4, weights4, n, pos, out, nrm, out_nrm);
+    alignas(64) T local[skin_copy_bytes / sizeof(T)];
+    if constexpr (per_joint == 16) {
+        for (std::size_t i = 0; i < 16 * joint_count; ++i)
+            local[i] = mats[i];
+        skin_linear_kernels<false>(static_cast<const T*>(local), joints4, weights4, n, pos, out,
+                                   nrm, out_nrm);
+    } else {
+        for (std::size_t j = 0; j < joint_count; ++j)
+            for (std::size_t c = 0; c < 3; ++c) {
+                for (std::size_t r = 0; r < 3; ++r)
+                    local[12 * j + 4 * c + r] = mats[16 * j + 4 * c + r];
+                local[12 * j + 4 * c + 3] = mats[16 * j + 12 + c]; // translation component c
+            }
+        skin_linear_kernels<true>(static_cast<const T*>(local), joints4, weights4, n, pos, out, nrm,
+                                  out_nrm);
+    }
 }
 
 // ---- dual-quaternion skinning: W vertices per block, lane-wise -----------------------------------
