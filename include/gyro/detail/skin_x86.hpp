@@ -9,17 +9,20 @@
 //   transpose of 128-bit lanes) and the stores. Normals: the three cofactor columns are cross
 //   products of lane-rotated copies of the blended matrix, in the same registers.
 // - Otherwise: one matrix column per register (float: 4 lanes of 128 bits; double: 256 bits, or
-//   two 128-bit halves with SSE2), 16 multiply-adds for the blend, three for the position, the
-//   cofactor columns as cross products of lane-rotated columns; the four normals' squared lengths
-//   packed into one register for one square root and one division.
+//   two 128-bit halves with SSE2), multiply-adds for the blend and three for the position; the
+//   normals of the four vertices lane-wise (their columns transposed into x, y, z registers, the
+//   cofactor and the division by the length as plain arithmetic, one square root for four).
+//   With enough vertices per joint (four) the joints are first copied, packed to 12 scalars
+//   (c0.xyz t.x, c1.xyz t.y, c2.xyz t.z): three loads and multiply-adds per joint and column
+//   position instead of four, the translation gathered from the fourth lanes once per vertex.
 // Dual-quaternion skinning, W vertices at a time (structure of arrays: W = the register's lanes,
 // with AVX-512 the AVX2 registers): each joint slot's W dual quaternions and the W weight
 // quadruples are transposed into 8 + 4 registers (4×4 transposes), then the hemisphere signs,
 // the blend, the rotation matrix, the translation and both transforms are plain lane-wise
 // arithmetic; positions and normals go through batch_x86.hpp's split/merge of interleaved x y z.
-// LBS copies the joint matrices to a 64-byte-aligned stack buffer first when they are not so
-// aligned, fit in skin_copy_bytes and there are at least four vertices per joint (columns that
-// straddle two cache lines are loaded twice as slowly).
+// The AVX-512 float kernel reads the joint matrices from a 64-byte-aligned copy on the stack when
+// they are not so aligned, fit in skin_copy_bytes and there are four vertices per joint (a matrix
+// that straddles two cache lines loads at half speed).
 // Tails (fewer than W vertices left) run the same block on local copies padded with the last
 // vertex, so nothing beyond the arrays is read or written and every vertex gets the same
 // arithmetic wherever it sits.
@@ -43,9 +46,9 @@ inline namespace GYRO_BATCH_ISA_NS { // see batch_isa.hpp
 
 // ---- one 4-vector (a matrix column) per register -----------------------------------------------
 // Each C has: scalar, reg, load (4 scalars), set1, mul, add, fmadd(a, b, c) = a·b + c,
-// fmsub(a, b, c) = a·b − c, yzx (lanes x y z w → y z x w), sum3 (x + y + z in the first lane),
-// pack4 (the first lanes of four registers), lane<K> (lane K in every lane), fourths(a, b, c)
-// (a.w b.w c.w c.w), sqrt, div, store3 (x y z; `four`: may write a fourth scalar, which belongs to the next vertex).
+// fmsub(a, b, c) = a·b − c, fourths(a, b, c) (a.w b.w c.w c.w), transpose3 (lanes x y z of four
+// registers into three), load_soa3 / store_soa3 (four interleaved vectors ↔ x, y, z registers),
+// sqrt, div, store3 (x y z; `four`: may write a fourth scalar, which belongs to the next vertex).
 
 struct col_f32 {
     using scalar = float;
@@ -61,19 +64,28 @@ struct col_f32 {
     static reg fmadd(reg a, reg b, reg c) noexcept { return _mm_add_ps(_mm_mul_ps(a, b), c); }
     static reg fmsub(reg a, reg b, reg c) noexcept { return _mm_sub_ps(_mm_mul_ps(a, b), c); }
 #endif
-    static reg yzx(reg a) noexcept { return _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1)); }
-    static reg sum3(reg a) noexcept {
-        return _mm_add_ss(_mm_add_ss(a, _mm_shuffle_ps(a, a, _MM_SHUFFLE(1, 1, 1, 1))),
-                          _mm_movehl_ps(a, a));
-    }
-    static reg pack4(reg a, reg b, reg c, reg d) noexcept {
-        return _mm_movelh_ps(_mm_unpacklo_ps(a, b), _mm_unpacklo_ps(c, d));
-    }
-    template <int K> static reg lane(reg a) noexcept { return _mm_shuffle_ps(a, a, K * 0x55); }
     // (a.w, b.w, c.w, c.w)
     static reg fourths(reg a, reg b, reg c) noexcept {
         return _mm_shuffle_ps(_mm_unpackhi_ps(a, b), _mm_unpackhi_ps(c, c),
                               _MM_SHUFFLE(3, 2, 3, 2));
+    }
+    // Lanes x, y, z of four registers (one per vertex) as three registers (one lane per vertex).
+    static void transpose3(reg a, reg b, reg c, reg d, reg& x, reg& y, reg& z) noexcept {
+        const reg ab = _mm_unpacklo_ps(a, b), cd = _mm_unpacklo_ps(c, d);
+        x = _mm_movelh_ps(ab, cd);
+        y = _mm_movehl_ps(cd, ab);
+        z = _mm_movelh_ps(_mm_unpackhi_ps(a, b), _mm_unpackhi_ps(c, d));
+    }
+    // Four interleaved vectors (12 scalars) to and from x, y, z registers.
+    static void load_soa3(const float* p, reg& x, reg& y, reg& z) noexcept {
+        sse2_f32::split(_mm_loadu_ps(p), _mm_loadu_ps(p + 4), _mm_loadu_ps(p + 8), x, y, z);
+    }
+    static void store_soa3(float* p, reg x, reg y, reg z) noexcept {
+        reg a, b, c;
+        sse2_f32::merge(x, y, z, a, b, c);
+        _mm_storeu_ps(p, a);
+        _mm_storeu_ps(p + 4, b);
+        _mm_storeu_ps(p + 8, c);
     }
     static reg sqrt(reg a) noexcept { return _mm_sqrt_ps(a); }
     static reg div(reg a, reg b) noexcept { return _mm_div_ps(a, b); }
@@ -102,17 +114,26 @@ struct col_f64 {
     static reg fmadd(reg a, reg b, reg c) noexcept { return _mm256_add_pd(_mm256_mul_pd(a, b), c); }
     static reg fmsub(reg a, reg b, reg c) noexcept { return _mm256_sub_pd(_mm256_mul_pd(a, b), c); }
 #endif
-    static reg yzx(reg a) noexcept { return _mm256_permute4x64_pd(a, _MM_SHUFFLE(3, 0, 2, 1)); }
-    static reg sum3(reg a) noexcept {
-        const __m128d lo = _mm256_castpd256_pd128(a), hi = _mm256_extractf128_pd(a, 1);
-        return _mm256_castpd128_pd256(_mm_add_sd(_mm_add_sd(lo, _mm_unpackhi_pd(lo, lo)), hi));
-    }
-    static reg pack4(reg a, reg b, reg c, reg d) noexcept {
-        return _mm256_permute2f128_pd(_mm256_unpacklo_pd(a, b), _mm256_unpacklo_pd(c, d), 0x20);
-    }
-    template <int K> static reg lane(reg a) noexcept { return _mm256_permute4x64_pd(a, K * 0x55); }
     static reg fourths(reg a, reg b, reg c) noexcept {
         return _mm256_permute2f128_pd(_mm256_unpackhi_pd(a, b), _mm256_unpackhi_pd(c, c), 0x31);
+    }
+    static void transpose3(reg a, reg b, reg c, reg d, reg& x, reg& y, reg& z) noexcept {
+        const reg lab = _mm256_unpacklo_pd(a, b), lcd = _mm256_unpacklo_pd(c, d);
+        const reg hab = _mm256_unpackhi_pd(a, b), hcd = _mm256_unpackhi_pd(c, d);
+        x = _mm256_permute2f128_pd(lab, lcd, 0x20);
+        y = _mm256_permute2f128_pd(hab, hcd, 0x20);
+        z = _mm256_permute2f128_pd(lab, lcd, 0x31);
+    }
+    static void load_soa3(const double* p, reg& x, reg& y, reg& z) noexcept {
+        avx2_f64::split(_mm256_loadu_pd(p), _mm256_loadu_pd(p + 4), _mm256_loadu_pd(p + 8), x, y,
+                        z);
+    }
+    static void store_soa3(double* p, reg x, reg y, reg z) noexcept {
+        reg a, b, c;
+        avx2_f64::merge(x, y, z, a, b, c);
+        _mm256_storeu_pd(p, a);
+        _mm256_storeu_pd(p + 4, b);
+        _mm256_storeu_pd(p + 8, c);
     }
     static reg sqrt(reg a) noexcept { return _mm256_sqrt_pd(a); }
     static reg div(reg a, reg b) noexcept { return _mm256_div_pd(a, b); }
@@ -140,23 +161,30 @@ struct col_f64 {
         const reg m = mul(a, b);
         return {_mm_sub_pd(m.xy, c.xy), _mm_sub_pd(m.zw, c.zw)};
     }
-    static reg yzx(reg a) noexcept {
-        return {_mm_shuffle_pd(a.xy, a.zw, 1), _mm_shuffle_pd(a.xy, a.zw, 2)}; // y z, x w
-    }
-    static reg sum3(reg a) noexcept {
-        const __m128d s = _mm_add_sd(_mm_add_sd(a.xy, _mm_unpackhi_pd(a.xy, a.xy)), a.zw);
-        return {s, s};
-    }
-    static reg pack4(reg a, reg b, reg c, reg d) noexcept {
-        return {_mm_unpacklo_pd(a.xy, b.xy), _mm_unpacklo_pd(c.xy, d.xy)};
-    }
     static reg fourths(reg a, reg b, reg c) noexcept {
         return {_mm_unpackhi_pd(a.zw, b.zw), _mm_unpackhi_pd(c.zw, c.zw)};
     }
-    template <int K> static reg lane(reg a) noexcept {
-        const __m128d h = K < 2 ? a.xy : a.zw;
-        const __m128d s = K % 2 == 0 ? _mm_unpacklo_pd(h, h) : _mm_unpackhi_pd(h, h);
-        return {s, s};
+    static void transpose3(reg a, reg b, reg c, reg d, reg& x, reg& y, reg& z) noexcept {
+        x = {_mm_unpacklo_pd(a.xy, b.xy), _mm_unpacklo_pd(c.xy, d.xy)};
+        y = {_mm_unpackhi_pd(a.xy, b.xy), _mm_unpackhi_pd(c.xy, d.xy)};
+        z = {_mm_unpacklo_pd(a.zw, b.zw), _mm_unpacklo_pd(c.zw, d.zw)};
+    }
+    static void load_soa3(const double* p, reg& x, reg& y, reg& z) noexcept {
+        sse2_f64::split(_mm_loadu_pd(p), _mm_loadu_pd(p + 2), _mm_loadu_pd(p + 4), x.xy, y.xy,
+                        z.xy);
+        sse2_f64::split(_mm_loadu_pd(p + 6), _mm_loadu_pd(p + 8), _mm_loadu_pd(p + 10), x.zw, y.zw,
+                        z.zw);
+    }
+    static void store_soa3(double* p, reg x, reg y, reg z) noexcept {
+        __m128d a, b, c;
+        sse2_f64::merge(x.xy, y.xy, z.xy, a, b, c);
+        _mm_storeu_pd(p, a);
+        _mm_storeu_pd(p + 2, b);
+        _mm_storeu_pd(p + 4, c);
+        sse2_f64::merge(x.zw, y.zw, z.zw, a, b, c);
+        _mm_storeu_pd(p + 6, a);
+        _mm_storeu_pd(p + 8, b);
+        _mm_storeu_pd(p + 10, c);
     }
     static reg sqrt(reg a) noexcept { return {_mm_sqrt_pd(a.xy), _mm_sqrt_pd(a.zw)}; }
     static reg div(reg a, reg b) noexcept {
@@ -172,22 +200,6 @@ struct col_f64 {
 template <class T> struct col_of;
 template <> struct col_of<float> { using type = col_f32; };
 template <> struct col_of<double> { using type = col_f64; };
-
-/// cof(A)·n (not yet divided by its length) for the columns c0, c1, c2 of A: the cofactor columns c1 × c2, c2 × c0,
-/// c0 × c1 as u = a·yzx(b) − yzx(a)·b (cross(a, b) = yzx(u)), summed with n's weights before the
-/// one yzx. The fourth lane holds rubbish and is never stored.
-template <class C>
-GYRO_FORCEINLINE typename C::reg cofactor_normal(typename C::reg c0, typename C::reg c1,
-                                                 typename C::reg c2,
-                                                 const typename C::scalar* n) noexcept {
-    using reg = typename C::reg;
-    const reg r0 = C::yzx(c0), r1 = C::yzx(c1), r2 = C::yzx(c2);
-    const reg u12 = C::fmsub(c1, r2, C::mul(r1, c2));
-    const reg u20 = C::fmsub(c2, r0, C::mul(r2, c0));
-    const reg u01 = C::fmsub(c0, r1, C::mul(r0, c1));
-    return C::yzx(
-        C::fmadd(u01, C::set1(n[2]), C::fmadd(u20, C::set1(n[1]), C::mul(u12, C::set1(n[0])))));
-}
 
 // Four vertices per block: the blends and positions one by one, then the four normals' lengths
 // in one register (one square root and one division for four vertices: both are slow).
@@ -208,43 +220,60 @@ template <class C, bool Normals, class Index, bool Packed> struct lbs_columns {
             C::fmadd(w2, C::load(m2), C::fmadd(w1, C::load(m1), C::mul(w0, C::load(m0)))));
     }
 
+    // Vertex v of the block: its position stored, its blended columns c0, c1, c2 returned.
+    GYRO_FORCEINLINE void vertex(std::size_t v, const Index* joints4, const T* weights4,
+                                 const T* pos, T* out, reg& c0, reg& c1, reg& c2) const noexcept {
+        const Index* j = joints4 + 4 * v;
+        const T* w = weights4 + 4 * v;
+        const T* m0 = mats + stride * static_cast<std::size_t>(j[0]);
+        const T* m1 = mats + stride * static_cast<std::size_t>(j[1]);
+        const T* m2 = mats + stride * static_cast<std::size_t>(j[2]);
+        const T* m3 = mats + stride * static_cast<std::size_t>(j[3]);
+        const reg w0 = C::set1(w[0]), w1 = C::set1(w[1]), w2 = C::set1(w[2]);
+        const reg w3 = C::set1(w[3]);
+        c0 = column(w0, w1, w2, w3, m0, m1, m2, m3);
+        c1 = column(w0, w1, w2, w3, m0 + 4, m1 + 4, m2 + 4, m3 + 4);
+        c2 = column(w0, w1, w2, w3, m0 + 8, m1 + 8, m2 + 8, m3 + 8);
+        reg c3;
+        if constexpr (Packed)
+            c3 = C::fourths(c0, c1, c2);
+        else
+            c3 = column(w0, w1, w2, w3, m0 + 12, m1 + 12, m2 + 12, m3 + 12);
+        const T* p = pos + 3 * v;
+        const reg r = C::fmadd(c2, C::set1(p[2]),
+                               C::fmadd(c1, C::set1(p[1]), C::fmadd(c0, C::set1(p[0]), c3)));
+        C::store3(out + 3 * v, r, v < 3); // the fourth scalar: the next vertex's, stored later
+    }
+
     void operator()(const Index* joints4, const T* weights4, const T* pos, T* out, const T* nrm,
                     T* out_nrm) const noexcept {
-        reg m[4];
-        for (std::size_t v = 0; v < 4; ++v) {
-            const Index* j = joints4 + 4 * v;
-            const T* w = weights4 + 4 * v;
-            const T* m0 = mats + stride * static_cast<std::size_t>(j[0]);
-            const T* m1 = mats + stride * static_cast<std::size_t>(j[1]);
-            const T* m2 = mats + stride * static_cast<std::size_t>(j[2]);
-            const T* m3 = mats + stride * static_cast<std::size_t>(j[3]);
-            const reg w0 = C::set1(w[0]), w1 = C::set1(w[1]), w2 = C::set1(w[2]);
-            const reg w3 = C::set1(w[3]);
-            // Written out, not as a loop over a register array: GCC -O2 keeps such loops, with
-            // the registers in memory.
-            const reg c0 = column(w0, w1, w2, w3, m0, m1, m2, m3);
-            const reg c1 = column(w0, w1, w2, w3, m0 + 4, m1 + 4, m2 + 4, m3 + 4);
-            const reg c2 = column(w0, w1, w2, w3, m0 + 8, m1 + 8, m2 + 8, m3 + 8);
-            reg c3;
-            if constexpr (Packed)
-                c3 = C::fourths(c0, c1, c2);
-            else
-                c3 = column(w0, w1, w2, w3, m0 + 12, m1 + 12, m2 + 12, m3 + 12);
-            const T* p = pos + 3 * v;
-            const reg r = C::fmadd(c2, C::set1(p[2]),
-                                   C::fmadd(c1, C::set1(p[1]), C::fmadd(c0, C::set1(p[0]), c3)));
-            C::store3(out + 3 * v, r, v < 3); // the fourth scalar: the next vertex's, stored later
-            if constexpr (Normals) m[v] = cofactor_normal<C>(c0, c1, c2, nrm + 3 * v);
-        }
+        // Written out (four calls, not a loop over register arrays: GCC -O2 keeps such loops,
+        // with the registers in memory).
+        reg a0, a1, a2, b0, b1, b2, c0, c1, c2, d0, d1, d2;
+        vertex(0, joints4, weights4, pos, out, a0, a1, a2);
+        vertex(1, joints4, weights4, pos, out, b0, b1, b2);
+        vertex(2, joints4, weights4, pos, out, c0, c1, c2);
+        vertex(3, joints4, weights4, pos, out, d0, d1, d2);
         if constexpr (Normals) {
+            // The four vertices' columns in lanes (X0 = x of column 0 of each vertex, …), then
+            // cof(A)·n = n.x·(c1 × c2) + n.y·(c2 × c0) + n.z·(c0 × c1) lane-wise.
+            reg x0, y0, z0, x1, y1, z1, x2, y2, z2, nx, ny, nz;
+            C::transpose3(a0, b0, c0, d0, x0, y0, z0);
+            C::transpose3(a1, b1, c1, d1, x1, y1, z1);
+            C::transpose3(a2, b2, c2, d2, x2, y2, z2);
+            C::load_soa3(nrm, nx, ny, nz);
+            const reg mx = C::fmadd(nz, C::fmsub(y0, z1, C::mul(z0, y1)),
+                                    C::fmadd(ny, C::fmsub(y2, z0, C::mul(z2, y0)),
+                                             C::mul(nx, C::fmsub(y1, z2, C::mul(z1, y2)))));
+            const reg my = C::fmadd(nz, C::fmsub(z0, x1, C::mul(x0, z1)),
+                                    C::fmadd(ny, C::fmsub(z2, x0, C::mul(x2, z0)),
+                                             C::mul(nx, C::fmsub(z1, x2, C::mul(x1, z2)))));
+            const reg mz = C::fmadd(nz, C::fmsub(x0, y1, C::mul(y0, x1)),
+                                    C::fmadd(ny, C::fmsub(x2, y0, C::mul(y2, x0)),
+                                             C::mul(nx, C::fmsub(x1, y2, C::mul(y1, x2)))));
             const reg inv =
-                C::div(C::set1(T(1)),
-                       C::sqrt(C::pack4(C::sum3(C::mul(m[0], m[0])), C::sum3(C::mul(m[1], m[1])),
-                                        C::sum3(C::mul(m[2], m[2])), C::sum3(C::mul(m[3], m[3])))));
-            C::store3(out_nrm, C::mul(m[0], C::template lane<0>(inv)), true);
-            C::store3(out_nrm + 3, C::mul(m[1], C::template lane<1>(inv)), true);
-            C::store3(out_nrm + 6, C::mul(m[2], C::template lane<2>(inv)), true);
-            C::store3(out_nrm + 9, C::mul(m[3], C::template lane<3>(inv)), false);
+                C::div(C::set1(T(1)), C::sqrt(C::fmadd(mz, mz, C::fmadd(my, my, C::mul(mx, mx)))));
+            C::store_soa3(out_nrm, C::mul(mx, inv), C::mul(my, inv), C::mul(mz, inv));
         }
     }
 };
