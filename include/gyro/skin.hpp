@@ -19,7 +19,9 @@
 // and scalar paths agree within the stated bounds, not bit for bit (fused multiply-adds and the
 // order of the sums differ); every vertex gets the same arithmetic whatever its position in the
 // array (tails run the same kernel on padded copies), any vertex_count works and nothing past the
-// arrays is read or written. Like batch.hpp, the public functions live in the inline namespace of
+// arrays is read or written. skin_linear may copy the joint matrices to a buffer of at most 16 KiB
+// on the stack first (aligned, and packed to the rows it needs), when there are at least four
+// vertices per joint. Like batch.hpp, the public functions live in the inline namespace of
 // detail/batch_isa.hpp, so units built with different instruction sets can be linked together.
 //
 // Includes: mat4.hpp, dual_quat.hpp (and through it rigid.hpp, quat.hpp), <cstddef>, <type_traits>,
