@@ -248,18 +248,17 @@ template <class T> GYRO_HD constexpr int packed_largest_component(quat<T> q) noe
 }
 } // namespace detail
 
-/// The smallest-three code of the rotation q (Bits = 32, 48 or 64; layout in
-/// smallest_three_layout). q and −q give the same code; a non-unit q codes q/‖q‖; NaN, ±∞ or zero
-/// give smallest_three_layout<Bits>::nan_code. The code is chosen among the 2³ grid neighbours of
-/// q in the cell of its largest component (and of any component within 4Δ of it): the one whose
-/// decoded rotation is nearest to q, among those that decode into their own cell. So
-/// pack(unpack(b)) == b for every code pack produces, and the worst rotation distance of
-/// unpack(pack(q)) from q is within asserted_bound = 2Δ (tested over random sweeps and
-/// the hard cases: all components equal, two equal, near ties, half turns). Costs up to 8 (rarely
-/// 16–32) square roots: docs/packed.md has the speed.
+namespace detail {
+/// The careful search that pack_smallest_three() falls back to (and that its tests compare the
+/// fast path with): in the cell of the largest component and of every component within 16Δ of it,
+/// the 2³ grid neighbours of q; the one whose decoded rotation is nearest to q among those that
+/// decode into their own cell (the decoded dropped component within 8Δ of the decoded largest, and
+/// a grid point with codes in two cells coded only in the cell of its largest component). Nearest
+/// corner first; a corner whose three stored components alone are already farther than the best
+/// so far (by more than the rounding of a decode) is skipped.
 template <int Bits, class T>
-[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH smallest_three_code<Bits>
-pack_smallest_three(quat<T> q) noexcept {
+GYRO_HD GYRO_CONSTEXPR_MATH smallest_three_code<Bits>
+pack_smallest_three_reference(quat<T> q) noexcept {
     using L = smallest_three_layout<Bits>;
     using C = smallest_three_code<Bits>;
     using W = detail::wider_t<T>;
@@ -330,6 +329,122 @@ pack_smallest_three(quat<T> q) noexcept {
     return best_code;
 }
 
+/// pack_smallest_three()'s rare case, out of line: the reference search.
+template <int Bits, class T>
+GYRO_HD GYRO_COLD GYRO_CONSTEXPR_MATH smallest_three_code<Bits>
+pack_smallest_three_rare(quat<T> q) noexcept {
+    return pack_smallest_three_reference<Bits>(q);
+}
+} // namespace detail
+
+/// The smallest-three code of the rotation q (Bits = 32, 48 or 64; layout in
+/// smallest_three_layout). q and −q give the same code; a non-unit q codes q/‖q‖; NaN, ±∞ or zero
+/// give smallest_three_layout<Bits>::nan_code. The code is chosen among the 2³ grid neighbours of
+/// q in the cell of its largest component (and of any component within 16Δ of it): the one whose
+/// decoded rotation is nearest to q, among those that decode into their own cell. So
+/// pack(unpack(b)) == b for every code pack produces, and the worst rotation distance of
+/// unpack(pack(q)) from q is within asserted_bound = 2Δ (tested over random sweeps and
+/// the hard cases: all components equal, two equal, near ties, half turns).
+///
+/// Algorithm: when every other component is more than 16Δ below the largest (almost every
+/// rotation), only the largest component's cell is searched, and every one of its corners is in
+/// range and decodes into its own cell (the stored components move by at most Δ each and the
+/// rebuilt one by at most about 3Δ, far less than the 16Δ gap), so the rules that keep codes stable
+/// hold by themselves: the corners of that one cell are ranked inline with the reference's own
+/// arithmetic, order and skipping rule, the candidate values of each field computed once (bit for
+/// bit the code of detail::pack_smallest_three_reference). Only a near tie between the largest
+/// components takes the out-of-line search of every candidate cell.
+template <int Bits, class T>
+[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH smallest_three_code<Bits>
+pack_smallest_three(quat<T> q) noexcept {
+    using L = smallest_three_layout<Bits>;
+    using C = smallest_three_code<Bits>;
+    using W = detail::wider_t<T>;
+    const quat<W> u = detail::packed_unit_in<W>(q);
+    if (!detail::packed_finite_unit(u)) return L::nan_code;
+    const W step = detail::smallest_three_step<Bits, W>();
+    const W c[4] = {u.x, u.y, u.z, u.w};
+    int top = 0;
+    W top_abs = detail::abs(c[0]);
+    for (int i = 1; i < 4; ++i) {
+        const W a = detail::abs(c[i]);
+        if (a > top_abs) {
+            top_abs = a;
+            top = i;
+        }
+    }
+    W second = W(0);
+    for (int i = 0; i < 4; ++i) {
+        const W a = detail::abs(c[i]);
+        if (i != top && a > second) second = a;
+    }
+    // The rare case: another component within 16Δ of the largest (the reference searches its cell).
+    if (!(second < top_abs - W(16) * step)) return detail::pack_smallest_three_rare<Bits>(q);
+    const W s = c[top] < W(0) ? W(-1) : W(1);
+    const W tc[4] = {s * u.x, s * u.y, s * u.z, s * u.w}; // the target, x, y, z, w
+    const long m = static_cast<long>(L::max_level);
+    W t[3] = {W(0), W(0), W(0)}, err[3][2] = {}, val[3][2] = {};
+    long lo[3] = {0, 0, 0};
+    int nearest = 0;
+    for (int i = 0, k = 0; i < 4; ++i) {
+        if (i == top) continue;
+        t[k] = tc[i];
+        const W f = detail::packed_floor_of(t[k] / step);
+        if (t[k] / step - f >= W(0.5)) nearest |= 1 << k;
+        lo[k] = static_cast<long>(f) + m;
+        for (int b = 0; b < 2; ++b) {
+            const long n = lo[k] + b;
+            err[k][b] = t[k] - W(n - m) * step;          // as the reference's partial distance
+            val[k][b] = (W(n) - W(L::max_level)) * step; // as decode_smallest_three
+        }
+        ++k;
+    }
+    // (in range by the 16Δ gap: |t| < 1/√2 − 8Δ; checked anyway, it costs nothing)
+    for (int k = 0; k < 3; ++k)
+        if (lo[k] < 0 || lo[k] + 1 > 2 * m) return detail::pack_smallest_three_rare<Bits>(q);
+    const C base = (C(top) << (3 * L::bits_per_component)) |
+                   (C(static_cast<std::uint32_t>(lo[0])) << (2 * L::bits_per_component)) |
+                   (C(static_cast<std::uint32_t>(lo[1])) << L::bits_per_component) |
+                   C(static_cast<std::uint32_t>(lo[2]));
+    C best_code = L::nan_code;
+    W best = std::numeric_limits<W>::infinity(), best_root = best;
+    for (int step_no = 0; step_no < 8; ++step_no) {
+        const int corner = step_no ^ nearest;
+        const int b0 = corner & 1, b1 = (corner >> 1) & 1, b2 = (corner >> 2) & 1;
+        W partial = 0;
+        partial += err[0][b0] * err[0][b0];
+        partial += err[1][b1] * err[1][b1];
+        partial += err[2][b2] * err[2][b2];
+        if (best_root < std::numeric_limits<W>::infinity()) {
+            const W reach = best_root + W(4) * W(epsilon<T>());
+            if (partial > reach * reach) continue;
+        }
+        const W a = val[0][b0], b = val[1][b1], cc = val[2][b2];
+        const W sum = a * a + b * b + cc * cc, rest = W(1) - sum;
+        if (rest < W(0)) return detail::pack_smallest_three_rare<Bits>(q); // (Σ ≤ 3/4 here)
+        const W d = detail::sqrt(rest > W(0) ? rest : W(0));
+        W dec[4] = {W(0), W(0), W(0), W(0)}; // the decoded rotation, rounded to T as decode does
+        for (int i = 0, k = 0; i < 4; ++i) {
+            if (i == top) {
+                dec[i] = W(static_cast<T>(d));
+                continue;
+            }
+            dec[i] = W(static_cast<T>(k == 0 ? a : k == 1 ? b : cc));
+            ++k;
+        }
+        const W e =
+            detail::packed_squared_distance(quat<W>::from_xyzw(tc[0], tc[1], tc[2], tc[3]),
+                                            quat<W>::from_xyzw(dec[0], dec[1], dec[2], dec[3]));
+        if (e < best) {
+            best = e;
+            best_root = detail::sqrt(e);
+            best_code = base + ((C(b0) << (2 * L::bits_per_component)) |
+                                (C(b1) << L::bits_per_component) | C(b2));
+        }
+    }
+    return best_code;
+}
+
 /// The canonical unit quaternion of a smallest-three code (w ≥ 0): the three stored components and
 /// the dropped one as √(1 − Σ), evaluated in the wider type and rounded once (unit within 1ε).
 /// The NaN code, and any code with a field of all ones, gives NaN in every component; spare bits
@@ -358,15 +473,11 @@ GYRO_HD GYRO_CONSTEXPR_MATH quat<T> decode_drop_w(const std::array<std::int16_t,
 }
 } // namespace detail
 
-/// "Drop w": the canonical q (w ≥ 0) as x, y, z in 16-bit snorm (n/32767, n ∈ [−32767, 32767]);
-/// w is rebuilt as √(1 − x² − y² − z²). q and −q give the same code, a non-unit q codes q/‖q‖;
-/// NaN, ±∞ or zero give {−32768, −32768, −32768}. The code is the grid neighbour of (x, y, z)
-/// whose decoded rotation is nearest to q among those with x² + y² + z² ≤ 1 in the code's own
-/// integers (so pack(unpack(b)) == b). Worst rotation distance: drop_w_asserted_bound, reached near
-/// half turns (w ≈ 0); far better elsewhere (docs/packed.md has the error by angle).
+namespace detail {
+/// pack_drop_w()'s former search, kept as the reference its tests compare with: the 8 grid
+/// neighbours of (x, y, z), nearest corner first, each decoded and compared with q.
 template <class T>
-[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH std::array<std::int16_t, 3>
-pack_drop_w(quat<T> q) noexcept {
+GYRO_HD GYRO_CONSTEXPR_MATH std::array<std::int16_t, 3> pack_drop_w_reference(quat<T> q) noexcept {
     using W = detail::wider_t<T>;
     quat<W> u = detail::packed_unit_in<W>(q);
     if (!detail::packed_finite_unit(u)) return {-32768, -32768, -32768};
@@ -417,6 +528,76 @@ pack_drop_w(quat<T> q) noexcept {
     return best_code;
 }
 
+} // namespace detail
+
+/// "Drop w": the canonical q (w ≥ 0) as x, y, z in 16-bit snorm (n/32767, n ∈ [−32767, 32767]);
+/// w is rebuilt as √(1 − x² − y² − z²). q and −q give the same code, a non-unit q codes q/‖q‖;
+/// NaN, ±∞ or zero give {−32768, −32768, −32768}. The code is the grid neighbour of (x, y, z)
+/// whose decoded rotation is nearest to q among those with x² + y² + z² ≤ 1 in the code's own
+/// integers (so pack(unpack(b)) == b). Worst rotation distance: drop_w_asserted_bound, reached near
+/// half turns (w ≈ 0); far better elsewhere (docs/packed.md has the error by angle).
+///
+/// Algorithm: the two candidate values n/32767 of each component are computed once, and the 8
+/// corners are ranked with exactly the reference's arithmetic (same decoded values, same distance,
+/// same order and skipping rule), so the code is bit for bit that of
+/// detail::pack_drop_w_reference; no corner needs more than one square root.
+template <class T>
+[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH std::array<std::int16_t, 3>
+pack_drop_w(quat<T> q) noexcept {
+    using W = detail::wider_t<T>;
+    quat<W> u = detail::packed_unit_in<W>(q);
+    if (!detail::packed_finite_unit(u)) return {-32768, -32768, -32768};
+    u = detail::canonical(u);
+    const W v[3] = {u.x, u.y, u.z};
+    long lo[3] = {0, 0, 0};
+    W err[3][2] = {}, val[3][2] = {}; // per component: v − n/32767 and n/32767 (rounded to T)
+    int nearest = 0;
+    for (int i = 0; i < 3; ++i) {
+        const W f = detail::packed_floor_of(v[i] * W(32767));
+        if (v[i] * W(32767) - f >= W(0.5)) nearest |= 1 << i;
+        lo[i] = static_cast<long>(f);
+        for (int b = 0; b < 2; ++b) {
+            const W x = W(lo[i] + b) / W(32767);
+            err[i][b] = v[i] - x;
+            val[i][b] = x;
+        }
+    }
+    std::array<std::int16_t, 3> best_code{0, 0, 0};
+    W best = std::numeric_limits<W>::infinity(), best_root = best;
+    for (int step_no = 0; step_no < 8; ++step_no) {
+        const int corner = step_no ^ nearest;
+        const int b0 = corner & 1, b1 = (corner >> 1) & 1, b2 = (corner >> 2) & 1;
+        const long n0 = lo[0] + b0, n1 = lo[1] + b1, n2 = lo[2] + b2;
+        if (n0 < -32767 || n0 > 32767 || n1 < -32767 || n1 > 32767 || n2 < -32767 || n2 > 32767)
+            continue;
+        const long long sum = static_cast<long long>(n0) * n0 + static_cast<long long>(n1) * n1 +
+                              static_cast<long long>(n2) * n2;
+        if (sum > 32767LL * 32767LL) continue;
+        W partial = 0;
+        partial += err[0][b0] * err[0][b0];
+        partial += err[1][b1] * err[1][b1];
+        partial += err[2][b2] * err[2][b2];
+        if (best_root < std::numeric_limits<W>::infinity()) {
+            const W reach = best_root + W(4) * W(epsilon<T>());
+            if (partial > reach * reach) continue;
+        }
+        if (sum == 32767LL * 32767LL && !detail::packed_stored_canonical(0L, n0, n1, n2)) continue;
+        const W x = val[0][b0], y = val[1][b1], z = val[2][b2];
+        const W rest = W(1) - (x * x + y * y + z * z);
+        const W w = detail::sqrt(rest > W(0) ? rest : W(0));
+        const W e = detail::packed_squared_distance(
+            u, quat<W>::from_wxyz(W(static_cast<T>(w)), W(static_cast<T>(x)), W(static_cast<T>(y)),
+                                  W(static_cast<T>(z))));
+        if (e < best) {
+            best = e;
+            best_root = detail::sqrt(e);
+            best_code = {static_cast<std::int16_t>(n0), static_cast<std::int16_t>(n1),
+                         static_cast<std::int16_t>(n2)};
+        }
+    }
+    return best_code;
+}
+
 /// The canonical unit quaternion of a drop-w code: w = √(1 − x² − y² − z²) ≥ 0 in the wider type,
 /// rounded once (canonical also at w = 0). −32768 in any component gives NaN in every component.
 template <class T = float>
@@ -454,12 +635,11 @@ template <class W> inline void packed_half_neighbours(W x, std::uint16_t out[2])
 }
 } // namespace detail
 
-/// The canonical q (w ≥ 0) as four IEEE binary16 values in storage order x, y, z, w. q and −q give
-/// the same code, a non-unit q codes q/‖q‖, NaN, ±∞ or zero give four quiet NaNs (0x7e00). The
-/// code is the pair of binary16 neighbours per component (16 candidates) whose normalized rotation
-/// is nearest to q, among those whose own normalization moves no component by an ulp or more (so
-/// pack(unpack(b)) == b). Worst rotation distance: half_asserted_bound.
-template <class T> [[nodiscard]] inline std::array<std::uint16_t, 4> pack_half(quat<T> q) noexcept {
+namespace detail {
+/// pack_half()'s careful search, its fallback and the reference its tests compare with: all 16
+/// combinations of the two binary16 neighbours of each component, each normalized and compared
+/// with q, in corner order, a near tie (distances within 2⁻⁶⁰) decided by the norm nearer to 1.
+template <class T> inline std::array<std::uint16_t, 4> pack_half_reference(quat<T> q) noexcept {
     using W = detail::wider_t<T>;
     quat<W> u = detail::packed_unit_in<W>(q);
     if (!detail::packed_finite_unit(u)) return {0x7e00, 0x7e00, 0x7e00, 0x7e00};
@@ -507,6 +687,88 @@ template <class T> [[nodiscard]] inline std::array<std::uint16_t, 4> pack_half(q
         }
     }
     return best_code;
+}
+
+/// pack_half()'s rare case, out of line.
+template <class T> GYRO_COLD std::array<std::uint16_t, 4> pack_half_rare(quat<T> q) noexcept {
+    return pack_half_reference(q);
+}
+} // namespace detail
+
+/// The canonical q (w ≥ 0) as four IEEE binary16 values in storage order x, y, z, w. q and −q give
+/// the same code, a non-unit q codes q/‖q‖, NaN, ±∞ or zero give four quiet NaNs (0x7e00). The
+/// code is the pair of binary16 neighbours per component (16 candidates) whose normalized rotation
+/// is nearest to q, among those whose own normalization moves no component by an ulp or more (so
+/// pack(unpack(b)) == b). Worst rotation distance: half_asserted_bound.
+///
+/// Algorithm: of two unit candidates d = h/‖h‖, the nearer to u has the larger h·u/‖h‖, so the
+/// 16 combinations are ranked by (h·u)²/‖h‖² without a square root or a normalization; the best
+/// ranked one that the reference would admit (canonical, and the stability test on its own norm,
+/// the reference's arithmetic) is the code, unless the next ranked combination scores within 2⁻⁴⁰
+/// of it (far beyond the rounding of either ranking): then the out-of-line search decides. So the
+/// code is bit for bit that of detail::pack_half_reference.
+template <class T> [[nodiscard]] inline std::array<std::uint16_t, 4> pack_half(quat<T> q) noexcept {
+    using W = detail::wider_t<T>;
+    quat<W> u = detail::packed_unit_in<W>(q);
+    if (!detail::packed_finite_unit(u)) return {0x7e00, 0x7e00, 0x7e00, 0x7e00};
+    u = detail::canonical(u);
+    const W v[4] = {u.x, u.y, u.z, u.w};
+    std::uint16_t nb[4][2];
+    W hv[4][2];
+    for (int i = 0; i < 4; ++i) {
+        detail::packed_half_neighbours(v[i], nb[i]);
+        hv[i][0] = W(half_to_float(nb[i][0]));
+        hv[i][1] = W(half_to_float(nb[i][1]));
+    }
+    // Rank: g = h·u and n2 = ‖h‖² (summed as the reference sums it) per corner.
+    W g[16], n2[16];
+    for (int corner = 0; corner < 16; ++corner) {
+        const W h[4] = {hv[0][corner & 1], hv[1][(corner >> 1) & 1], hv[2][(corner >> 2) & 1],
+                        hv[3][(corner >> 3) & 1]};
+        W n = 0;
+        for (int i = 0; i < 4; ++i)
+            n += h[i] * h[i];
+        g[corner] = h[0] * v[0] + h[1] * v[1] + h[2] * v[2] + h[3] * v[3];
+        n2[corner] = n;
+    }
+    W score[16];
+    for (int corner = 0; corner < 16; ++corner)
+        score[corner] = n2[corner] > W(0) && g[corner] > W(0) ? g[corner] * g[corner] / n2[corner]
+                                                              : -std::numeric_limits<W>::infinity();
+    unsigned left = 0xffffu;
+    const auto take_best = [&]() {
+        int pick = -1;
+        for (int corner = 0; corner < 16; ++corner)
+            if (((left >> corner) & 1u) != 0 && (pick < 0 || score[corner] > score[pick]))
+                pick = corner;
+        return pick;
+    };
+    for (int tries = 0; tries < 16; ++tries) {
+        const int c = take_best();
+        if (c < 0 || !(score[c] > W(0))) break;
+        left &= ~(1u << c);
+        const std::array<std::uint16_t, 4> code{nb[0][c & 1], nb[1][(c >> 1) & 1],
+                                                nb[2][(c >> 2) & 1], nb[3][(c >> 3) & 1]};
+        const W h[4] = {hv[0][c & 1], hv[1][(c >> 1) & 1], hv[2][(c >> 2) & 1],
+                        hv[3][(c >> 3) & 1]};
+        if (!detail::packed_stored_canonical(h[3], h[0], h[1], h[2])) continue;
+        const W inv = W(1) / detail::sqrt(n2[c]);
+        bool stable = true; // the reference's test, the same arithmetic
+        for (std::size_t i = 0; i < 4 && stable; ++i) {
+            const W a = h[i] < W(0) ? -h[i] : h[i];
+            if (!(a > W(0))) continue;
+            const unsigned mag = code[i] & 0x7fffu;
+            const W moved = a * inv - a;
+            const W ulp = moved >= W(0) ? W(half_to_float(static_cast<std::uint16_t>(mag + 1))) - a
+                                        : a - W(half_to_float(static_cast<std::uint16_t>(mag - 1)));
+            stable = (moved < W(0) ? -moved : moved) < W(0.75) * ulp;
+        }
+        if (!stable) continue;
+        const int next = take_best();
+        if (next >= 0 && !(score[c] - score[next] > W(0x1p-40))) break; // a near tie
+        return code;
+    }
+    return detail::pack_half_rare(q);
 }
 
 /// The canonical unit quaternion of four binary16 components (storage order x, y, z, w): converted
