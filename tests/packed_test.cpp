@@ -360,4 +360,126 @@ TEST(PackedHalf, edge_nan_infinity_and_zero_give_nan_and_the_identity_is_exact) 
     EXPECT_EQ(gyro::pack_half(gyro::unpack_half<double>(code)), code);
 }
 
+// ---- the fast packers against the reference searches, and the batch forms ---------------------
+// Adversarial inputs: ties between the largest components (two, three, four equal), ±0
+// components, components at a rounding midpoint of each format's grid, non-unit, denormal,
+// NaN and ±∞ (all must give exactly the reference's code).
+template <class T> std::vector<quat<T>> adversarial_quats() {
+    std::vector<quat<T>> out;
+    const T h = T(0.70710678118654752440), third = T(0.57735026918962576451);
+    const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+    const double steps[3] = {gyro::smallest_three_layout<32>::asserted_bound / 2,
+                             gyro::smallest_three_layout<48>::asserted_bound / 2,
+                             gyro::smallest_three_layout<64>::asserted_bound / 2};
+    for (const T s : {T(1), T(-1)}) {
+        out.push_back(quat<T>::from_wxyz(s * T(0.5), T(0.5), T(0.5), s * T(0.5)));
+        out.push_back(quat<T>::from_wxyz(s * h, h, T(0), -T(0)));
+        out.push_back(quat<T>::from_wxyz(T(0), s * h, -h, T(0)));
+        out.push_back(quat<T>::from_wxyz(third, s * third, third, T(0)));
+        out.push_back(quat<T>::from_wxyz(-T(0), T(0), s, -T(0)));
+        out.push_back(quat<T>::from_wxyz(T(1e-40f), T(0), T(0), s * T(1e-40f)));
+        for (const double step : steps)
+            for (int k = 1; k < 40; k += 3) { // near ties, and components at (n + ½)Δ
+                const T e = T(step * k / 8);
+                out.push_back(quat<T>::from_wxyz(T(0.5) + e, T(0.5) - e, s * T(0.5), T(0.5)));
+                out.push_back(quat<T>::from_wxyz(h + e, s * (h - e), T(0), T(0)));
+                out.push_back(quat<T>::from_wxyz(T(0.8), T((k + 0.5) * step), s * T(0.3),
+                                                 T(-(2 * k + 0.5) * step)));
+                out.push_back(quat<T>::from_wxyz(e, T(1), s * e, T(0)));
+            }
+        for (int k = 0; k < 64; ++k) { // binary16 and snorm midpoints
+            const T m = T((2 * k + 1) * 0x1p-12);
+            out.push_back(quat<T>::from_wxyz(T(0.9), s * m, T(0.25) + m, T(-0.2)));
+            out.push_back(quat<T>::from_wxyz(T(0.9), s * T((2 * k + 1) / 65534.0), T(0.1), T(0.3)));
+        }
+        out.push_back(quat<T>::from_wxyz(s * T(3), T(4), T(0), T(12))); // non-unit
+        out.push_back(quat<T>::from_wxyz(nan, T(0), T(0), T(1)));
+        out.push_back(quat<T>::from_wxyz(T(1), s * inf, T(0), T(0)));
+        out.push_back(quat<T>::from_wxyz(T(0), T(0), T(0), T(0)));
+    }
+    return out;
+}
+
+template <class T> void expect_fast_equals_reference() {
+    std::vector<quat<T>> qs = adversarial_quats<T>();
+    std::mt19937_64 g(23);
+    for (std::size_t i = 0; i < property_cases(2000); ++i)
+        for (int region = 0; region < 5; ++region)
+            qs.push_back(sample<T>(g, region, region == 0 ? 0.0 : 0.05));
+    for (const quat<T>& q : qs) {
+        ASSERT_EQ(gyro::pack_smallest_three<32>(q),
+                  gyro::detail::pack_smallest_three_reference<32>(q))
+            << q.w << " " << q.x << " " << q.y << " " << q.z;
+        ASSERT_EQ(gyro::pack_smallest_three<48>(q),
+                  gyro::detail::pack_smallest_three_reference<48>(q));
+        ASSERT_EQ(gyro::pack_smallest_three<64>(q),
+                  gyro::detail::pack_smallest_three_reference<64>(q));
+        ASSERT_EQ(gyro::pack_drop_w(q), gyro::detail::pack_drop_w_reference(q));
+        ASSERT_EQ(gyro::pack_half(q), gyro::detail::pack_half_reference(q))
+            << q.w << " " << q.x << " " << q.y << " " << q.z;
+    }
+}
+
+TEST(PackedFast, the_fast_packers_give_the_reference_code_bit_for_bit) {
+    expect_fast_equals_reference<float>();
+    expect_fast_equals_reference<double>();
+}
+
+template <class A, class B> bool same_bits(const A& a, const B& b) {
+    static_assert(sizeof(A) == sizeof(B));
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+template <class T> void expect_batch_equals_single() {
+    std::vector<quat<T>> qs = adversarial_quats<T>();
+    std::mt19937_64 g(29);
+    while (qs.size() < 300)
+        qs.push_back(sample<T>(g, static_cast<int>(qs.size() % 5), 0.05));
+    for (const std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(3), std::size_t(17),
+                                std::size_t(64), qs.size()}) {
+        std::vector<gyro::smallest_three_code<32>> c32(n + 1, 0xdeadbeefu);
+        std::vector<gyro::smallest_three_code<64>> c64(n + 1, 7);
+        std::vector<std::array<std::int16_t, 3>> cd(n + 1, {{1, 2, 3}});
+        std::vector<std::array<std::uint16_t, 4>> ch(n + 1, {{1, 2, 3, 4}});
+        gyro::pack_smallest_three<32>(qs.data(), c32.data(), n);
+        gyro::pack_smallest_three<64>(qs.data(), c64.data(), n);
+        gyro::pack_drop_w(qs.data(), cd.data(), n);
+        gyro::pack_half(qs.data(), ch.data(), n);
+        ASSERT_EQ(c32[n], 0xdeadbeefu); // nothing written past n
+        ASSERT_EQ(ch[n], (std::array<std::uint16_t, 4>{1, 2, 3, 4}));
+        std::vector<quat<T>> u32(n + 1), u64(n + 1), ud(n + 1), uh(n + 1);
+        gyro::unpack_smallest_three<32>(c32.data(), u32.data(), n);
+        gyro::unpack_smallest_three<64>(c64.data(), u64.data(), n);
+        gyro::unpack_drop_w(cd.data(), ud.data(), n);
+        gyro::unpack_half(ch.data(), uh.data(), n);
+        for (std::size_t i = 0; i < n; ++i) {
+            ASSERT_EQ(c32[i], gyro::pack_smallest_three<32>(qs[i])) << i;
+            ASSERT_EQ(c64[i], gyro::pack_smallest_three<64>(qs[i])) << i;
+            ASSERT_EQ(cd[i], gyro::pack_drop_w(qs[i])) << i;
+            ASSERT_EQ(ch[i], gyro::pack_half(qs[i])) << i;
+            ASSERT_TRUE(same_bits(u32[i], gyro::unpack_smallest_three<32, T>(c32[i]))) << i;
+            ASSERT_TRUE(same_bits(u64[i], gyro::unpack_smallest_three<64, T>(c64[i]))) << i;
+            ASSERT_TRUE(same_bits(ud[i], gyro::unpack_drop_w<T>(cd[i]))) << i;
+            ASSERT_TRUE(same_bits(uh[i], gyro::unpack_half<T>(ch[i]))) << i;
+        }
+#if GYRO_HAS_SPAN
+        std::vector<gyro::smallest_three_code<48>> s48(n);
+        gyro::pack_smallest_three<48>(std::span<const quat<T>>(qs.data(), n),
+                                      std::span<gyro::smallest_three_code<48>>(s48));
+        std::vector<quat<T>> back(n);
+        gyro::unpack_smallest_three<48>(std::span<const gyro::smallest_three_code<48>>(s48),
+                                        std::span<quat<T>>(back));
+        for (std::size_t i = 0; i < n; ++i) {
+            ASSERT_EQ(s48[i], gyro::pack_smallest_three<48>(qs[i]));
+            ASSERT_TRUE(same_bits(back[i], gyro::unpack_smallest_three<48, T>(s48[i])));
+        }
+#endif
+    }
+}
+
+TEST(PackedBatch, batch_forms_equal_the_single_value_functions_bit_for_bit) {
+    expect_batch_equals_single<float>();
+    expect_batch_equals_single<double>();
+}
+
 } // namespace

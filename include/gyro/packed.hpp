@@ -14,9 +14,16 @@
 //   cell (for smallest-three: whose dropped component is still the largest).
 // - NaN, ±∞ and zero input give the format's NaN code, which unpacks to NaN in every component.
 //
-// Includes: quat.hpp, <array>, <cstddef>, <cstdint>, <cstring>, <limits>, <type_traits>.
+// Batch forms (pointer + count; std::span overloads where GYRO_HAS_SPAN) pack or unpack arrays:
+// out[i] is the single-value result bit for bit. They are scalar loops over the single-value
+// functions, in the inline namespace GYRO_BATCH_ISA_NS (detail/batch_isa.hpp) so that translation
+// units built for different instruction sets link safely.
+//
+// Includes: quat.hpp, detail/batch_isa.hpp, detail/span.hpp (<span> in C++20), <array>, <cstddef>, <cstdint>, <cstring>, <limits>, <type_traits>.
 #pragma once
 
+#include "detail/batch_isa.hpp"
+#include "detail/span.hpp"
 #include "quat.hpp"
 
 #include <array>
@@ -778,5 +785,108 @@ template <class T = float>
 [[nodiscard]] inline quat<T> unpack_half(const std::array<std::uint16_t, 4>& bits) noexcept {
     return detail::canonical(detail::decode_half<T>(bits));
 }
+
+// ---- batch forms --------------------------------------------------------------------------------
+// out[i] = the single-value function of in[i], bit for bit, for i < n (in and out must not
+// overlap: a code and a quaternion are different types). Scalar loops: the packers branch on
+// each rotation's cell and near ties, and their results must match the single-value ones exactly.
+#if GYRO_HAS_SPAN
+namespace detail {
+[[nodiscard]] constexpr std::size_t packed_common_size(std::size_t a, std::size_t b) noexcept {
+    return a < b ? a : b;
+}
+} // namespace detail
+#endif
+
+inline namespace GYRO_BATCH_ISA_NS { // see detail/batch_isa.hpp
+
+/// pack_smallest_three<Bits>(in[i]) for i < n.
+template <int Bits, class T>
+inline void pack_smallest_three(const quat<T>* in, smallest_three_code<Bits>* out,
+                                std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = gyro::pack_smallest_three<Bits>(in[i]);
+}
+/// unpack_smallest_three<Bits, T>(in[i]) for i < n.
+template <int Bits, class T>
+inline void unpack_smallest_three(const smallest_three_code<Bits>* in, quat<T>* out,
+                                  std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = gyro::unpack_smallest_three<Bits, T>(in[i]);
+}
+/// pack_drop_w(in[i]) for i < n.
+template <class T>
+inline void pack_drop_w(const quat<T>* in, std::array<std::int16_t, 3>* out,
+                        std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = gyro::pack_drop_w(in[i]);
+}
+/// unpack_drop_w<T>(in[i]) for i < n.
+template <class T>
+inline void unpack_drop_w(const std::array<std::int16_t, 3>* in, quat<T>* out,
+                          std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = gyro::unpack_drop_w<T>(in[i]);
+}
+/// pack_half(in[i]) for i < n.
+template <class T>
+inline void pack_half(const quat<T>* in, std::array<std::uint16_t, 4>* out,
+                      std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = gyro::pack_half(in[i]);
+}
+/// unpack_half<T>(in[i]) for i < n.
+template <class T>
+inline void unpack_half(const std::array<std::uint16_t, 4>* in, quat<T>* out,
+                        std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = gyro::unpack_half<T>(in[i]);
+}
+
+#if GYRO_HAS_SPAN
+// std::span overloads (C++20): out must be as long as in (GYRO_ASSERT; without assertions only
+// the common length is processed). T is deduced from the quaternion span.
+template <int Bits, class T>
+inline void pack_smallest_three(std::span<const quat<T>> in,
+                                std::span<smallest_three_code<Bits>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "pack_smallest_three(in, out): spans of different sizes");
+    pack_smallest_three<Bits>(in.data(), out.data(),
+                              detail::packed_common_size(in.size(), out.size()));
+}
+template <int Bits, class T>
+inline void unpack_smallest_three(std::span<const smallest_three_code<Bits>> in,
+                                  std::span<quat<T>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(),
+                "unpack_smallest_three(in, out): spans of different sizes");
+    unpack_smallest_three<Bits, T>(in.data(), out.data(),
+                                   detail::packed_common_size(in.size(), out.size()));
+}
+template <class T>
+inline void pack_drop_w(std::span<const quat<T>> in,
+                        std::span<std::array<std::int16_t, 3>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "pack_drop_w(in, out): spans of different sizes");
+    pack_drop_w(in.data(), out.data(), detail::packed_common_size(in.size(), out.size()));
+}
+template <class T>
+inline void unpack_drop_w(std::span<const std::array<std::int16_t, 3>> in,
+                          std::span<quat<T>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "unpack_drop_w(in, out): spans of different sizes");
+    unpack_drop_w<T>(in.data(), out.data(), detail::packed_common_size(in.size(), out.size()));
+}
+template <class T>
+inline void pack_half(std::span<const quat<T>> in,
+                      std::span<std::array<std::uint16_t, 4>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "pack_half(in, out): spans of different sizes");
+    pack_half(in.data(), out.data(), detail::packed_common_size(in.size(), out.size()));
+}
+template <class T>
+inline void unpack_half(std::span<const std::array<std::uint16_t, 4>> in,
+                        std::span<quat<T>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "unpack_half(in, out): spans of different sizes");
+    unpack_half<T>(in.data(), out.data(), detail::packed_common_size(in.size(), out.size()));
+}
+#endif
+
+} // namespace GYRO_BATCH_ISA_NS
 
 } // namespace gyro
