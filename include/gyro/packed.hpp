@@ -413,8 +413,30 @@ pack_smallest_three(quat<T> q) noexcept {
                    (C(static_cast<std::uint32_t>(lo[0])) << (2 * L::bits_per_component)) |
                    (C(static_cast<std::uint32_t>(lo[1])) << L::bits_per_component) |
                    C(static_cast<std::uint32_t>(lo[2]));
+    // target − decoded (rounded to T, as decode_smallest_three rounds) of each stored field's two
+    // candidates, and where each stored field sits among x, y, z, w.
+    W sd[3][2] = {};
+    int pos[3] = {0, 0, 0};
+    for (int i = 0, k = 0; i < 4; ++i) {
+        if (i == top) continue;
+        pos[k] = i;
+        for (int b = 0; b < 2; ++b) {
+            // (+ 0: g++ 12 at -O2 vectorized this pair of roundings to T and the widening back to
+            // W, then dropped both — a code other than the reference's; the addition, exact, keeps
+            // the rounding)
+            const T r = static_cast<T>(val[k][b]) + T(0);
+            sd[k][b] = tc[i] - W(r);
+        }
+        ++k;
+    }
+    // Corners nearest first, as the reference. A corner is skipped where its stored components
+    // alone are already farther than the best so far by more than the rounding to T can undo:
+    // √partial > √best + ε_T, tested without a square root as partial > best + 2ε_T·4Δ + ε_T²
+    // (√best ≤ 4Δ for the nearest corner). That skips no corner the reference would take, so the
+    // first nearest corner is the reference's.
+    const W slack = W(8) * W(epsilon<T>()) * step + W(epsilon<T>()) * W(epsilon<T>());
     C best_code = L::nan_code;
-    W best = std::numeric_limits<W>::infinity(), best_root = best;
+    W best = std::numeric_limits<W>::infinity();
     for (int step_no = 0; step_no < 8; ++step_no) {
         const int corner = step_no ^ nearest;
         const int b0 = corner & 1, b1 = (corner >> 1) & 1, b2 = (corner >> 2) & 1;
@@ -422,29 +444,19 @@ pack_smallest_three(quat<T> q) noexcept {
         partial += err[0][b0] * err[0][b0];
         partial += err[1][b1] * err[1][b1];
         partial += err[2][b2] * err[2][b2];
-        if (best_root < std::numeric_limits<W>::infinity()) {
-            const W reach = best_root + W(4) * W(epsilon<T>());
-            if (partial > reach * reach) continue;
-        }
+        if (partial > best + slack) continue;
         const W a = val[0][b0], b = val[1][b1], cc = val[2][b2];
         const W sum = a * a + b * b + cc * cc, rest = W(1) - sum;
         if (rest < W(0)) return detail::pack_smallest_three_rare<Bits>(q); // (Σ ≤ 3/4 here)
-        const W d = detail::sqrt(rest > W(0) ? rest : W(0));
-        W dec[4] = {W(0), W(0), W(0), W(0)}; // the decoded rotation, rounded to T as decode does
-        for (int i = 0, k = 0; i < 4; ++i) {
-            if (i == top) {
-                dec[i] = W(static_cast<T>(d));
-                continue;
-            }
-            dec[i] = W(static_cast<T>(k == 0 ? a : k == 1 ? b : cc));
-            ++k;
-        }
-        const W e =
-            detail::packed_squared_distance(quat<W>::from_xyzw(tc[0], tc[1], tc[2], tc[3]),
-                                            quat<W>::from_xyzw(dec[0], dec[1], dec[2], dec[3]));
+        const T rd = static_cast<T>(detail::sqrt(rest > W(0) ? rest : W(0)));
+        W dv[4] = {W(0), W(0), W(0), W(0)}; // target − decoded in x, y, z, w
+        dv[top] = tc[top] - W(rd);
+        dv[pos[0]] = sd[0][b0];
+        dv[pos[1]] = sd[1][b1];
+        dv[pos[2]] = sd[2][b2];
+        const W e = dv[3] * dv[3] + dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]; // w, x, y, z
         if (e < best) {
             best = e;
-            best_root = detail::sqrt(e);
             best_code = base + ((C(b0) << (2 * L::bits_per_component)) |
                                 (C(b1) << L::bits_per_component) | C(b2));
         }
@@ -709,11 +721,12 @@ template <class T> GYRO_COLD std::array<std::uint16_t, 4> pack_half_rare(quat<T>
 /// pack(unpack(b)) == b). Worst rotation distance: half_asserted_bound.
 ///
 /// Algorithm: of two unit candidates d = h/‖h‖, the nearer to u has the larger h·u/‖h‖, so the
-/// 16 combinations are ranked by (h·u)²/‖h‖² without a square root or a normalization; the best
-/// ranked one that the reference would admit (canonical, and the stability test on its own norm,
-/// the reference's arithmetic) is the code, unless the next ranked combination scores within 2⁻⁴⁰
-/// of it (far beyond the rounding of either ranking): then the out-of-line search decides. So the
-/// code is bit for bit that of detail::pack_half_reference.
+/// 16 combinations are ranked by (h·u)²/‖h‖² without a square root or a normalization, and the
+/// best and the runner-up are found without branches. The best is the code when the reference
+/// would admit it (canonical, and the stability test on its own norm, the reference's
+/// arithmetic) and the runner-up scores more than 2⁻⁴⁰ below it (far beyond the rounding of
+/// either ranking); otherwise (rare) the out-of-line search decides. So the code is bit for bit
+/// that of detail::pack_half_reference.
 template <class T> [[nodiscard]] inline std::array<std::uint16_t, 4> pack_half(quat<T> q) noexcept {
     using W = detail::wider_t<T>;
     quat<W> u = detail::packed_unit_in<W>(q);
@@ -740,39 +753,93 @@ template <class T> [[nodiscard]] inline std::array<std::uint16_t, 4> pack_half(q
     }
     W score[16];
     for (int corner = 0; corner < 16; ++corner)
-        score[corner] = n2[corner] > W(0) && g[corner] > W(0) ? g[corner] * g[corner] / n2[corner]
-                                                              : -std::numeric_limits<W>::infinity();
+        score[corner] = g[corner] * g[corner] / n2[corner]; // n2 > 0: the rounded code is non-zero
+    // Walk the ranking from the top (the maximum of what is left, first on ties, found without
+    // branches): a candidate the reference would not admit (not canonical, or not stable under
+    // its own normalization: the reference's test and arithmetic) is skipped, as the reference
+    // skips it; the first admitted one is the code if the next in the ranking scores more than
+    // 2⁻⁴⁰ below it. A near tie, or more than four skips (rare), goes to the reference search.
     unsigned left = 0xffffu;
-    const auto take_best = [&]() {
-        int pick = -1;
-        for (int corner = 0; corner < 16; ++corner)
-            if (((left >> corner) & 1u) != 0 && (pick < 0 || score[corner] > score[pick]))
-                pick = corner;
+    const auto take_best = [&score, &left]() {
+        int pick = 0;
+        W top = -std::numeric_limits<W>::infinity();
+        for (int corner = 0; corner < 16; ++corner) {
+            const bool better = ((left >> corner) & 1u) != 0 && score[corner] > top;
+            top = better ? score[corner] : top;
+            pick = better ? corner : pick;
+        }
+        left &= ~(1u << pick);
         return pick;
     };
-    for (int tries = 0; tries < 16; ++tries) {
-        const int c = take_best();
-        if (c < 0 || !(score[c] > W(0))) break;
-        left &= ~(1u << c);
+    // The usual case: the best and the runner-up, by two maximum trees over the scores (first on
+    // ties). In double the last 4 bits of each (positive) score carry 15 − corner, so the maximum
+    // carries its own index: a change of 16 ulp at most, far inside the 2⁻⁴⁰ that is required
+    // between the two (the exact scores are compared for that).
+    int first = 0, second = 0;
+    if constexpr (std::is_same_v<W, double>) {
+        double key[16];
+        for (int corner = 0; corner < 16; ++corner) {
+            std::uint64_t bits = 0;
+            std::memcpy(&bits, &score[corner], sizeof bits);
+            bits = (bits & ~std::uint64_t(15)) | static_cast<std::uint64_t>(15 - corner);
+            std::memcpy(&key[corner], &bits, sizeof bits);
+        }
+        const auto top_of = [](const double (&k)[16]) {
+            double m8[8], m4[4];
+            for (int i = 0; i < 8; ++i)
+                m8[i] = k[i] > k[i + 8] ? k[i] : k[i + 8];
+            for (int i = 0; i < 4; ++i)
+                m4[i] = m8[i] > m8[i + 4] ? m8[i] : m8[i + 4];
+            const double m2a = m4[0] > m4[2] ? m4[0] : m4[2], m2b = m4[1] > m4[3] ? m4[1] : m4[3];
+            const double m = m2a > m2b ? m2a : m2b;
+            std::uint64_t bits = 0;
+            std::memcpy(&bits, &m, sizeof bits);
+            return 15 - static_cast<int>(bits & 15u);
+        };
+        first = top_of(key);
+        key[first] = -1.0;
+        second = top_of(key);
+    } else {
+        first = 0;
+        second = 1;
+        if (score[1] > score[0]) first = 1, second = 0;
+        for (int corner = 2; corner < 16; ++corner) {
+            const W sc = score[corner];
+            if (sc > score[first]) {
+                second = first;
+                first = corner;
+            } else if (sc > score[second]) {
+                second = corner;
+            }
+        }
+    }
+    for (int tries = 0; tries < 4; ++tries) {
+        int c = first;
+        if (tries == 0) {
+            left &= ~(1u << first);
+        } else {
+            c = take_best();
+        }
+        if (!(g[c] > W(0))) break;
         const std::array<std::uint16_t, 4> code{nb[0][c & 1], nb[1][(c >> 1) & 1],
                                                 nb[2][(c >> 2) & 1], nb[3][(c >> 3) & 1]};
         const W h[4] = {hv[0][c & 1], hv[1][(c >> 1) & 1], hv[2][(c >> 2) & 1],
                         hv[3][(c >> 3) & 1]};
         if (!detail::packed_stored_canonical(h[3], h[0], h[1], h[2])) continue;
         const W inv = W(1) / detail::sqrt(n2[c]);
-        bool stable = true; // the reference's test, the same arithmetic
-        for (std::size_t i = 0; i < 4 && stable; ++i) {
+        bool stable = true;
+        for (std::size_t i = 0; i < 4; ++i) {
             const W a = h[i] < W(0) ? -h[i] : h[i];
-            if (!(a > W(0))) continue;
             const unsigned mag = code[i] & 0x7fffu;
             const W moved = a * inv - a;
-            const W ulp = moved >= W(0) ? W(half_to_float(static_cast<std::uint16_t>(mag + 1))) - a
-                                        : a - W(half_to_float(static_cast<std::uint16_t>(mag - 1)));
-            stable = (moved < W(0) ? -moved : moved) < W(0.75) * ulp;
+            const W ulp = moved >= W(0)
+                              ? W(half_to_float(static_cast<std::uint16_t>(mag + 1))) - a
+                              : a - W(half_to_float(static_cast<std::uint16_t>(mag - 1)));
+            stable &= !(a > W(0)) || (moved < W(0) ? -moved : moved) < W(0.75) * ulp;
         }
         if (!stable) continue;
-        const int next = take_best();
-        if (next >= 0 && !(score[c] - score[next] > W(0x1p-40))) break; // a near tie
+        const int next = tries == 0 ? second : take_best();
+        if (!(score[c] - score[next] > W(0x1p-40))) break;
         return code;
     }
     return detail::pack_half_rare(q);
