@@ -123,7 +123,8 @@ template <class T> GYRO_HD constexpr quat<T> packed_nan_quat() noexcept {
     return quat<T>::from_wxyz(n, n, n, n);
 }
 /// q/‖q‖ in the working type W, or NaN for zero, NaN and ±∞ (normalize's contract).
-template <class W, class T> GYRO_HD GYRO_CONSTEXPR_MATH quat<W> packed_unit_in(quat<T> q) noexcept {
+template <class W, class T>
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<W> packed_unit_in(quat<T> q) noexcept {
     return normalize(cast_to<W>(q));
 }
 template <class W> GYRO_HD constexpr bool packed_finite_unit(quat<W> u) noexcept {
@@ -371,20 +372,15 @@ pack_smallest_three(quat<T> q) noexcept {
     if (!detail::packed_finite_unit(u)) return L::nan_code;
     const W step = detail::smallest_three_step<Bits, W>();
     const W c[4] = {u.x, u.y, u.z, u.w};
-    int top = 0;
-    W top_abs = detail::abs(c[0]);
-    for (int i = 1; i < 4; ++i) {
-        const W a = detail::abs(c[i]);
-        if (a > top_abs) {
-            top_abs = a;
-            top = i;
-        }
-    }
-    W second = W(0);
-    for (int i = 0; i < 4; ++i) {
-        const W a = detail::abs(c[i]);
-        if (i != top && a > second) second = a;
-    }
+    // The largest |component| (first on ties) and the second largest, without branches.
+    const W a0 = detail::abs(c[0]), a1 = detail::abs(c[1]), a2 = detail::abs(c[2]),
+            a3 = detail::abs(c[3]);
+    const bool up1 = a1 > a0, up3 = a3 > a2;
+    const W m01 = up1 ? a1 : a0, l01 = up1 ? a0 : a1, m23 = up3 ? a3 : a2, l23 = up3 ? a2 : a3;
+    const bool hi = m23 > m01;
+    const int top = hi ? (up3 ? 3 : 2) : (up1 ? 1 : 0);
+    const W top_abs = hi ? m23 : m01, other_max = hi ? m01 : m23, other_low = hi ? l23 : l01;
+    const W second = other_max > other_low ? other_max : other_low;
     // The rare case: another component within 16Δ of the largest (the reference searches its cell).
     if (!(second < top_abs - W(16) * step)) return detail::pack_smallest_three_rare<Bits>(q);
     const W s = c[top] < W(0) ? W(-1) : W(1);
@@ -581,8 +577,14 @@ pack_drop_w(quat<T> q) noexcept {
             val[i][b] = x;
         }
     }
+    // Corners nearest first, as the reference. A corner is skipped where its x, y, z alone are
+    // already farther than the best so far by more than the rounding to T can undo (δ = ε_T):
+    // √partial > √best + δ, tested without a square root as partial > best + δ·(s·best + 1/s)
+    // + δ² with s = 32767 (2√best ≤ s·best + 1/s for every best). That skips no corner the
+    // reference would take, so the first nearest corner is the reference's.
+    const W delta = W(epsilon<T>());
     std::array<std::int16_t, 3> best_code{0, 0, 0};
-    W best = std::numeric_limits<W>::infinity(), best_root = best;
+    W best = std::numeric_limits<W>::infinity();
     for (int step_no = 0; step_no < 8; ++step_no) {
         const int corner = step_no ^ nearest;
         const int b0 = corner & 1, b1 = (corner >> 1) & 1, b2 = (corner >> 2) & 1;
@@ -596,20 +598,18 @@ pack_drop_w(quat<T> q) noexcept {
         partial += err[0][b0] * err[0][b0];
         partial += err[1][b1] * err[1][b1];
         partial += err[2][b2] * err[2][b2];
-        if (best_root < std::numeric_limits<W>::infinity()) {
-            const W reach = best_root + W(4) * W(epsilon<T>());
-            if (partial > reach * reach) continue;
-        }
+        if (partial > best + delta * (W(32767) * best + W(1) / W(32767)) + delta * delta) continue;
         if (sum == 32767LL * 32767LL && !detail::packed_stored_canonical(0L, n0, n1, n2)) continue;
         const W x = val[0][b0], y = val[1][b1], z = val[2][b2];
         const W rest = W(1) - (x * x + y * y + z * z);
         const W w = detail::sqrt(rest > W(0) ? rest : W(0));
-        const W e = detail::packed_squared_distance(
-            u, quat<W>::from_wxyz(W(static_cast<T>(w)), W(static_cast<T>(x)), W(static_cast<T>(y)),
-                                  W(static_cast<T>(z))));
+        // (+ T(0): keeps each rounding to T, see smallest-three)
+        const T tw = static_cast<T>(w) + T(0), tx = static_cast<T>(x) + T(0),
+                ty = static_cast<T>(y) + T(0), tz = static_cast<T>(z) + T(0);
+        const W e =
+            detail::packed_squared_distance(u, quat<W>::from_wxyz(W(tw), W(tx), W(ty), W(tz)));
         if (e < best) {
             best = e;
-            best_root = detail::sqrt(e);
             best_code = {static_cast<std::int16_t>(n0), static_cast<std::int16_t>(n1),
                          static_cast<std::int16_t>(n2)};
         }
@@ -784,7 +784,7 @@ template <class T> [[nodiscard]] inline std::array<std::uint16_t, 4> pack_half(q
             bits = (bits & ~std::uint64_t(15)) | static_cast<std::uint64_t>(15 - corner);
             std::memcpy(&key[corner], &bits, sizeof bits);
         }
-        const auto top_of = [](const double (&k)[16]) {
+        const auto top_of = [](const double(&k)[16]) {
             double m8[8], m4[4];
             for (int i = 0; i < 8; ++i)
                 m8[i] = k[i] > k[i + 8] ? k[i] : k[i + 8];
@@ -832,9 +832,8 @@ template <class T> [[nodiscard]] inline std::array<std::uint16_t, 4> pack_half(q
             const W a = h[i] < W(0) ? -h[i] : h[i];
             const unsigned mag = code[i] & 0x7fffu;
             const W moved = a * inv - a;
-            const W ulp = moved >= W(0)
-                              ? W(half_to_float(static_cast<std::uint16_t>(mag + 1))) - a
-                              : a - W(half_to_float(static_cast<std::uint16_t>(mag - 1)));
+            const W ulp = moved >= W(0) ? W(half_to_float(static_cast<std::uint16_t>(mag + 1))) - a
+                                        : a - W(half_to_float(static_cast<std::uint16_t>(mag - 1)));
             stable &= !(a > W(0)) || (moved < W(0) ? -moved : moved) < W(0.75) * ulp;
         }
         if (!stable) continue;
