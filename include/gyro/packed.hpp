@@ -358,18 +358,26 @@ pack_smallest_three_rare(quat<T> q) noexcept {
 /// rotation), only the largest component's cell is searched, and every one of its corners is in
 /// range and decodes into its own cell (the stored components move by at most Δ each and the
 /// rebuilt one by at most about 3Δ, far less than the 16Δ gap), so the rules that keep codes stable
-/// hold by themselves: the corners of that one cell are ranked inline with the reference's own
-/// arithmetic, order and skipping rule, the candidate values of each field computed once (bit for
-/// bit the code of detail::pack_smallest_three_reference). Only a near tie between the largest
-/// components takes the out-of-line search of every candidate cell.
+/// hold by themselves. The corners of that one cell are ranked inline with the reference's own
+/// arithmetic and order, the candidate values of each field computed once; a corner is skipped
+/// only where it provably loses (a test without a square root, no looser than the reference's),
+/// so the code is bit for bit that of detail::pack_smallest_three_reference. Only a near tie
+/// between the largest components (rare) takes the out-of-line reference search of every
+/// candidate cell.
 template <int Bits, class T>
 [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH smallest_three_code<Bits>
 pack_smallest_three(quat<T> q) noexcept {
     using L = smallest_three_layout<Bits>;
     using C = smallest_three_code<Bits>;
     using W = detail::wider_t<T>;
-    const quat<W> u = detail::packed_unit_in<W>(q);
-    if (!detail::packed_finite_unit(u)) return L::nan_code;
+    // u = normalize(q) in W, its usual branch spelled out on scalars (the same operations: the
+    // same bits); a norm outside normalize's safe range (zero, NaN, ±∞, tiny, huge) takes the
+    // reference, which normalizes with rescaling or gives the NaN code.
+    const W qw = W(q.w), qx = W(q.x), qy = W(q.y), qz = W(q.z);
+    const W s2 = (qw * qw + qx * qx) + (qy * qy + qz * qz); // as dot()
+    if (!detail::is_safe_square_sum(s2)) return detail::pack_smallest_three_rare<Bits>(q);
+    const W norm = detail::sqrt(s2);
+    const quat<W> u = quat<W>::from_wxyz(qw / norm, qx / norm, qy / norm, qz / norm);
     const W step = detail::smallest_three_step<Bits, W>();
     const W c[4] = {u.x, u.y, u.z, u.w};
     // The largest |component| (first on ties) and the second largest, without branches.
@@ -409,19 +417,19 @@ pack_smallest_three(quat<T> q) noexcept {
                    (C(static_cast<std::uint32_t>(lo[0])) << (2 * L::bits_per_component)) |
                    (C(static_cast<std::uint32_t>(lo[1])) << L::bits_per_component) |
                    C(static_cast<std::uint32_t>(lo[2]));
-    // target − decoded (rounded to T, as decode_smallest_three rounds) of each stored field's two
-    // candidates, and where each stored field sits among x, y, z, w.
-    W sd[3][2] = {};
-    int pos[3] = {0, 0, 0};
+    // target − decoded (rounded to T, as decode_smallest_three rounds) of each stored component's
+    // two candidates, per component x, y, z, w, and which corner bit selects it.
+    W cd[4][2] = {};
+    int bit[4] = {0, 0, 0, 0};
     for (int i = 0, k = 0; i < 4; ++i) {
         if (i == top) continue;
-        pos[k] = i;
+        bit[i] = k;
         for (int b = 0; b < 2; ++b) {
             // (+ 0: g++ 12 at -O2 vectorized this pair of roundings to T and the widening back to
             // W, then dropped both — a code other than the reference's; the addition, exact, keeps
             // the rounding)
             const T r = static_cast<T>(val[k][b]) + T(0);
-            sd[k][b] = tc[i] - W(r);
+            cd[i][b] = tc[i] - W(r);
         }
         ++k;
     }
@@ -445,12 +453,14 @@ pack_smallest_three(quat<T> q) noexcept {
         const W sum = a * a + b * b + cc * cc, rest = W(1) - sum;
         if (rest < W(0)) return detail::pack_smallest_three_rare<Bits>(q); // (Σ ≤ 3/4 here)
         const T rd = static_cast<T>(detail::sqrt(rest > W(0) ? rest : W(0)));
-        W dv[4] = {W(0), W(0), W(0), W(0)}; // target − decoded in x, y, z, w
-        dv[top] = tc[top] - W(rd);
-        dv[pos[0]] = sd[0][b0];
-        dv[pos[1]] = sd[1][b1];
-        dv[pos[2]] = sd[2][b2];
-        const W e = dv[3] * dv[3] + dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]; // w, x, y, z
+        // target − decoded in x, y, z, w, as scalars (no array: a vector load of scalar stores
+        // stalls)
+        const W dt = tc[top] - W(rd);
+        const W dx = top == 0 ? dt : cd[0][(corner >> bit[0]) & 1],
+                dy = top == 1 ? dt : cd[1][(corner >> bit[1]) & 1],
+                dz = top == 2 ? dt : cd[2][(corner >> bit[2]) & 1],
+                dw = top == 3 ? dt : cd[3][(corner >> bit[3]) & 1];
+        const W e = dw * dw + dx * dx + dy * dy + dz * dz; // as packed_squared_distance
         if (e < best) {
             best = e;
             best_code = base + ((C(b0) << (2 * L::bits_per_component)) |
@@ -554,8 +564,9 @@ GYRO_HD GYRO_CONSTEXPR_MATH std::array<std::int16_t, 3> pack_drop_w_reference(qu
 ///
 /// Algorithm: the two candidate values n/32767 of each component are computed once, and the 8
 /// corners are ranked with exactly the reference's arithmetic (same decoded values, same distance,
-/// same order and skipping rule), so the code is bit for bit that of
-/// detail::pack_drop_w_reference; no corner needs more than one square root.
+/// same order); a corner is skipped only where it provably loses (a test without a square root, no
+/// looser than the reference's), so the code is bit for bit that of
+/// detail::pack_drop_w_reference.
 template <class T>
 [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH std::array<std::int16_t, 3>
 pack_drop_w(quat<T> q) noexcept {
