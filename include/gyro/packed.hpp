@@ -377,12 +377,12 @@ pack_smallest_three(quat<T> q) noexcept {
     const W s2 = (qw * qw + qx * qx) + (qy * qy + qz * qz); // as dot()
     if (!detail::is_safe_square_sum(s2)) return detail::pack_smallest_three_rare<Bits>(q);
     const W norm = detail::sqrt(s2);
-    const quat<W> u = quat<W>::from_wxyz(qw / norm, qx / norm, qy / norm, qz / norm);
+    // (scalars throughout, no array of the four components: g++ -march=native packed them into
+    // 256-bit vectors through memory, a stall longer than the work)
+    const W ux = qx / norm, uy = qy / norm, uz = qz / norm, uw = qw / norm;
     const W step = detail::smallest_three_step<Bits, W>();
-    const W c[4] = {u.x, u.y, u.z, u.w};
-    // The largest |component| (first on ties) and the second largest, without branches.
-    const W a0 = detail::abs(c[0]), a1 = detail::abs(c[1]), a2 = detail::abs(c[2]),
-            a3 = detail::abs(c[3]);
+    // The largest |component| (first of x, y, z, w on ties) and the second largest, no branches.
+    const W a0 = detail::abs(ux), a1 = detail::abs(uy), a2 = detail::abs(uz), a3 = detail::abs(uw);
     const bool up1 = a1 > a0, up3 = a3 > a2;
     const W m01 = up1 ? a1 : a0, l01 = up1 ? a0 : a1, m23 = up3 ? a3 : a2, l23 = up3 ? a2 : a3;
     const bool hi = m23 > m01;
@@ -391,15 +391,17 @@ pack_smallest_three(quat<T> q) noexcept {
     const W second = other_max > other_low ? other_max : other_low;
     // The rare case: another component within 16Δ of the largest (the reference searches its cell).
     if (!(second < top_abs - W(16) * step)) return detail::pack_smallest_three_rare<Bits>(q);
-    const W s = c[top] < W(0) ? W(-1) : W(1);
-    const W tc[4] = {s * u.x, s * u.y, s * u.z, s * u.w}; // the target, x, y, z, w
+    const W top_value = hi ? (up3 ? uw : uz) : (up1 ? uy : ux);
+    const W s = top_value < W(0) ? W(-1) : W(1);
+    const W tx = s * ux, ty = s * uy, tz = s * uz, tw = s * uw; // the target
+    const W tt = s * top_value;
     const long m = static_cast<long>(L::max_level);
-    W t[3] = {W(0), W(0), W(0)}, err[3][2] = {}, val[3][2] = {};
+    // The stored components: the other three in x, y, z, w order.
+    const W t[3] = {top == 0 ? ty : tx, top <= 1 ? tz : ty, top <= 2 ? tw : tz};
+    W err[3][2] = {}, val[3][2] = {}, sd[3][2] = {};
     long lo[3] = {0, 0, 0};
     int nearest = 0;
-    for (int i = 0, k = 0; i < 4; ++i) {
-        if (i == top) continue;
-        t[k] = tc[i];
+    for (int k = 0; k < 3; ++k) {
         const W f = detail::packed_floor_of(t[k] / step);
         if (t[k] / step - f >= W(0.5)) nearest |= 1 << k;
         lo[k] = static_cast<long>(f) + m;
@@ -407,8 +409,12 @@ pack_smallest_three(quat<T> q) noexcept {
             const long n = lo[k] + b;
             err[k][b] = t[k] - W(n - m) * step;          // as the reference's partial distance
             val[k][b] = (W(n) - W(L::max_level)) * step; // as decode_smallest_three
+            // target − decoded, rounded to T as decode rounds it. (+ 0: g++ 12 at -O2 vectorized
+            // such a pair of roundings to T and the widenings back to W, then dropped both — a
+            // code other than the reference's; the addition, exact, keeps the rounding)
+            const T r = static_cast<T>(val[k][b]) + T(0);
+            sd[k][b] = t[k] - W(r);
         }
-        ++k;
     }
     // (in range by the 16Δ gap: |t| < 1/√2 − 8Δ; checked anyway, it costs nothing)
     for (int k = 0; k < 3; ++k)
@@ -417,22 +423,6 @@ pack_smallest_three(quat<T> q) noexcept {
                    (C(static_cast<std::uint32_t>(lo[0])) << (2 * L::bits_per_component)) |
                    (C(static_cast<std::uint32_t>(lo[1])) << L::bits_per_component) |
                    C(static_cast<std::uint32_t>(lo[2]));
-    // target − decoded (rounded to T, as decode_smallest_three rounds) of each stored component's
-    // two candidates, per component x, y, z, w, and which corner bit selects it.
-    W cd[4][2] = {};
-    int bit[4] = {0, 0, 0, 0};
-    for (int i = 0, k = 0; i < 4; ++i) {
-        if (i == top) continue;
-        bit[i] = k;
-        for (int b = 0; b < 2; ++b) {
-            // (+ 0: g++ 12 at -O2 vectorized this pair of roundings to T and the widening back to
-            // W, then dropped both — a code other than the reference's; the addition, exact, keeps
-            // the rounding)
-            const T r = static_cast<T>(val[k][b]) + T(0);
-            cd[i][b] = tc[i] - W(r);
-        }
-        ++k;
-    }
     // Corners nearest first, as the reference. A corner is skipped where its stored components
     // alone are already farther than the best so far by more than the rounding to T can undo:
     // √partial > √best + ε_T, tested without a square root as partial > best + 2ε_T·4Δ + ε_T²
@@ -455,11 +445,15 @@ pack_smallest_three(quat<T> q) noexcept {
         const T rd = static_cast<T>(detail::sqrt(rest > W(0) ? rest : W(0)));
         // target − decoded in x, y, z, w, as scalars (no array: a vector load of scalar stores
         // stalls)
-        const W dt = tc[top] - W(rd);
-        const W dx = top == 0 ? dt : cd[0][(corner >> bit[0]) & 1],
-                dy = top == 1 ? dt : cd[1][(corner >> bit[1]) & 1],
-                dz = top == 2 ? dt : cd[2][(corner >> bit[2]) & 1],
-                dw = top == 3 ? dt : cd[3][(corner >> bit[3]) & 1];
+        const W dt = tt - W(rd), f0 = sd[0][b0], f1 = sd[1][b1], f2 = sd[2][b2];
+        const W dx = top == 0 ? dt : f0,
+                dy = top == 1   ? dt
+                     : top == 0 ? f0
+                                : f1,
+                dz = top == 2  ? dt
+                     : top < 2 ? f1
+                               : f2,
+                dw = top == 3 ? dt : f2;
         const W e = dw * dw + dx * dx + dy * dy + dz * dz; // as packed_squared_distance
         if (e < best) {
             best = e;
