@@ -13,6 +13,11 @@
 //   one whose decoded rotation is nearest to q, and only codes that decode back into their own
 //   cell (for smallest-three: whose dropped component is still the largest).
 // - NaN, ±∞ and zero input give the format's NaN code, which unpacks to NaN in every component.
+// - Packing is fast in the common case and gives, bit for bit, the code of that careful search
+//   (kept as detail::pack_*_reference): where the candidates can be told apart cheaply (for
+//   smallest-three, every other component more than 16Δ below the largest) they are ranked inline
+//   with the search's own arithmetic, skipping only candidates that provably lose; near ties take
+//   the search itself, out of line. Each packer's comment states its test.
 //
 // Batch forms (pointer + count; std::span overloads where GYRO_HAS_SPAN) pack or unpack arrays:
 // out[i] is the single-value result bit for bit. They are scalar loops over the single-value
@@ -377,8 +382,8 @@ pack_smallest_three(quat<T> q) noexcept {
     const W s2 = (qw * qw + qx * qx) + (qy * qy + qz * qz); // as dot()
     if (!detail::is_safe_square_sum(s2)) return detail::pack_smallest_three_rare<Bits>(q);
     const W norm = detail::sqrt(s2);
-    // (scalars throughout, no array of the four components: g++ -march=native packed them into
-    // 256-bit vectors through memory, a stall longer than the work)
+    // (scalars throughout, no array of the four components: a compiler packed such arrays into
+    // wide vectors through memory, a stall longer than the work; docs/packed.md)
     const W ux = qx / norm, uy = qy / norm, uz = qz / norm, uw = qw / norm;
     const W step = detail::smallest_three_step<Bits, W>();
     // The largest |component| (first of x, y, z, w on ties) and the second largest, no branches.
@@ -409,9 +414,10 @@ pack_smallest_three(quat<T> q) noexcept {
             const long n = lo[k] + b;
             err[k][b] = t[k] - W(n - m) * step;          // as the reference's partial distance
             val[k][b] = (W(n) - W(L::max_level)) * step; // as decode_smallest_three
-            // target − decoded, rounded to T as decode rounds it. (+ 0: g++ 12 at -O2 vectorized
+            // target − decoded, rounded to T as decode rounds it. (+ 0: one compiler vectorized
             // such a pair of roundings to T and the widenings back to W, then dropped both — a
-            // code other than the reference's; the addition, exact, keeps the rounding)
+            // code other than the reference's; the exact addition keeps the rounding, see
+            // docs/packed.md)
             const T r = static_cast<T>(val[k][b]) + T(0);
             sd[k][b] = t[k] - W(r);
         }
