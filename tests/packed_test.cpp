@@ -447,14 +447,23 @@ template <class T> void expect_batch_equals_single() {
         gyro::pack_half(qs.data(), ch.data(), n);
         ASSERT_EQ(c32[n], 0xdeadbeefu); // nothing written past n
         ASSERT_EQ(ch[n], (std::array<std::uint16_t, 4>{1, 2, 3, 4}));
+        // Codes no packer makes, for the unpackers: the NaN code and sums of squares above 1.
+        for (std::size_t i = 5; i < n; i += 7) {
+            c32[i] = i % 2 != 0 ? gyro::smallest_three_layout<32>::nan_code
+                                : (static_cast<std::uint32_t>(i % 4) << 30);
+            c64[i] = i % 2 != 0 ? gyro::smallest_three_layout<64>::nan_code
+                                : (static_cast<std::uint64_t>(i % 4) << 60) | 5u;
+        }
         std::vector<quat<T>> u32(n + 1), u64(n + 1), ud(n + 1), uh(n + 1);
         gyro::unpack_smallest_three<32>(c32.data(), u32.data(), n);
         gyro::unpack_smallest_three<64>(c64.data(), u64.data(), n);
         gyro::unpack_drop_w(cd.data(), ud.data(), n);
         gyro::unpack_half(ch.data(), uh.data(), n);
         for (std::size_t i = 0; i < n; ++i) {
-            ASSERT_EQ(c32[i], gyro::pack_smallest_three<32>(qs[i])) << i;
-            ASSERT_EQ(c64[i], gyro::pack_smallest_three<64>(qs[i])) << i;
+            if (i < 5 || (i - 5) % 7 != 0) {
+                ASSERT_EQ(c32[i], gyro::pack_smallest_three<32>(qs[i])) << i;
+                ASSERT_EQ(c64[i], gyro::pack_smallest_three<64>(qs[i])) << i;
+            }
             ASSERT_EQ(cd[i], gyro::pack_drop_w(qs[i])) << i;
             ASSERT_EQ(ch[i], gyro::pack_half(qs[i])) << i;
             ASSERT_TRUE(same_bits(u32[i], gyro::unpack_smallest_three<32, T>(c32[i]))) << i;

@@ -21,13 +21,16 @@
 //
 // Batch forms (pointer + count; std::span overloads where GYRO_HAS_SPAN) pack or unpack arrays:
 // out[i] is the single-value result bit for bit. They are scalar loops over the single-value
-// functions, in the inline namespace GYRO_BATCH_ISA_NS (detail/batch_isa.hpp) so that translation
-// units built for different instruction sets link safely.
+// functions, except the float unpack of smallest-three on x86 targets without fused multiply-adds
+// (an SSE2 kernel with the scalar decode's exact operations, detail/packed_x86.hpp); all of them in
+// the inline namespace GYRO_BATCH_ISA_NS (detail/batch_isa.hpp) so that translation units built
+// for different instruction sets link safely.
 //
-// Includes: quat.hpp, detail/batch_isa.hpp, detail/span.hpp (<span> in C++20), <array>, <cstddef>, <cstdint>, <cstring>, <limits>, <type_traits>.
+// Includes: quat.hpp, detail/batch_isa.hpp, detail/packed_x86.hpp, detail/span.hpp (<span> in C++20), <array>, <cstddef>, <cstdint>, <cstring>, <limits>, <type_traits>.
 #pragma once
 
 #include "detail/batch_isa.hpp"
+#include "detail/packed_x86.hpp"
 #include "detail/span.hpp"
 #include "quat.hpp"
 
@@ -885,10 +888,24 @@ inline void pack_smallest_three(const quat<T>* in, smallest_three_code<Bits>* ou
         out[i] = gyro::pack_smallest_three<Bits>(in[i]);
 }
 /// unpack_smallest_three<Bits, T>(in[i]) for i < n.
+/// (float, x86 without fused multiply-adds: four codes per step in SSE2, detail/packed_x86.hpp)
 template <int Bits, class T>
 inline void unpack_smallest_three(const smallest_three_code<Bits>* in, quat<T>* out,
                                   std::size_t n) noexcept {
-    for (std::size_t i = 0; i < n; ++i)
+    std::size_t i = 0;
+#if GYRO_PACKED_X86_UNPACK
+    if constexpr (std::is_same_v<T, float> && sizeof(quat<float>) == 4 * sizeof(float)) {
+        const double step = detail::smallest_three_step<Bits, double>();
+        const std::size_t whole = n - n % 4;
+        for (; i < whole; i += 4)
+            if (!detail::packed_simd::unpack_smallest_three_4<Bits>(
+                    in + i, reinterpret_cast<float*>(out + i),
+                    smallest_three_layout<Bits>::max_level, step))
+                for (std::size_t k = i; k < i + 4; ++k) // a NaN code or a sum above 1
+                    out[k] = gyro::unpack_smallest_three<Bits, T>(in[k]);
+    }
+#endif
+    for (; i < n; ++i)
         out[i] = gyro::unpack_smallest_three<Bits, T>(in[i]);
 }
 /// pack_drop_w(in[i]) for i < n.
