@@ -21,10 +21,10 @@
 //
 // Batch forms (pointer + count; std::span overloads where GYRO_HAS_SPAN) pack or unpack arrays:
 // out[i] is the single-value result bit for bit. They are scalar loops over the single-value
-// functions, except the float unpack of smallest-three on x86 targets without fused multiply-adds
-// (an SSE2 kernel with the scalar decode's exact operations, detail/packed_x86.hpp); all of them in
-// the inline namespace GYRO_BATCH_ISA_NS (detail/batch_isa.hpp) so that translation units built
-// for different instruction sets link safely.
+// functions, except the float unpacks of smallest-three and half on x86 targets without fused
+// multiply-adds (SSE2 kernels with the scalar decode's exact operations, detail/packed_x86.hpp),
+// all in the inline namespace GYRO_BATCH_ISA_NS (detail/batch_isa.hpp) so that translation units
+// built for different instruction sets link safely.
 //
 // Includes: quat.hpp, detail/batch_isa.hpp, detail/packed_x86.hpp, detail/span.hpp (<span> in C++20), <array>, <cstddef>, <cstdint>, <cstring>, <limits>, <type_traits>.
 #pragma once
@@ -930,10 +930,23 @@ inline void pack_half(const quat<T>* in, std::array<std::uint16_t, 4>* out,
         out[i] = gyro::pack_half(in[i]);
 }
 /// unpack_half<T>(in[i]) for i < n.
+/// (float, x86 without fused multiply-adds: four codes per step in SSE2, detail/packed_x86.hpp)
 template <class T>
 inline void unpack_half(const std::array<std::uint16_t, 4>* in, quat<T>* out,
                         std::size_t n) noexcept {
-    for (std::size_t i = 0; i < n; ++i)
+    std::size_t i = 0;
+#if GYRO_PACKED_X86_UNPACK
+    if constexpr (std::is_same_v<T, float> && sizeof(quat<float>) == 4 * sizeof(float) &&
+                  sizeof(std::array<std::uint16_t, 4>) == 8) {
+        const std::size_t whole = n - n % 4;
+        for (; i < whole; i += 4)
+            if (!detail::packed_simd::unpack_half_4(reinterpret_cast<const std::uint16_t*>(in + i),
+                                                    reinterpret_cast<float*>(out + i)))
+                for (std::size_t k = i; k < i + 4; ++k) // ±∞, NaN or zero
+                    out[k] = gyro::unpack_half<T>(in[k]);
+    }
+#endif
+    for (; i < n; ++i)
         out[i] = gyro::unpack_half<T>(in[i]);
 }
 
