@@ -21,9 +21,9 @@
 //
 // Batch forms (pointer + count; std::span overloads where GYRO_HAS_SPAN) pack or unpack arrays:
 // out[i] is the single-value result bit for bit. They are scalar loops over the single-value
-// functions, except the float unpacks of smallest-three and half on x86 targets without fused
-// multiply-adds (SSE2 kernels with the scalar decode's exact operations, detail/packed_x86.hpp),
-// all in the inline namespace GYRO_BATCH_ISA_NS (detail/batch_isa.hpp) so that translation units
+// functions, except the float unpacks of smallest-three and half and the float pack of 64-bit
+// smallest-three on x86 targets without fused multiply-adds (SSE2 kernels with the scalar code's
+// exact operations, detail/packed_x86.hpp), all in the inline namespace GYRO_BATCH_ISA_NS (detail/batch_isa.hpp) so that translation units
 // built for different instruction sets link safely.
 //
 // Includes: quat.hpp, detail/batch_isa.hpp, detail/packed_x86.hpp, detail/span.hpp (<span> in C++20), <array>, <cstddef>, <cstdint>, <cstring>, <limits>, <type_traits>.
@@ -881,10 +881,29 @@ namespace detail {
 inline namespace GYRO_BATCH_ISA_NS { // see detail/batch_isa.hpp
 
 /// pack_smallest_three<Bits>(in[i]) for i < n.
+/// (64 bits, float, x86 without fused multiply-adds: the fast path two rotations per step in
+/// SSE2, detail/packed_x86.hpp, the rare cases through the single-value function. At 32 and 48
+/// bits the kernel measured no faster than this loop, docs/packed.md.)
 template <int Bits, class T>
 inline void pack_smallest_three(const quat<T>* in, smallest_three_code<Bits>* out,
                                 std::size_t n) noexcept {
-    for (std::size_t i = 0; i < n; ++i)
+    std::size_t i = 0;
+#if GYRO_PACKED_X86_UNPACK
+    if constexpr (Bits == 64 && std::is_same_v<T, float> &&
+                  sizeof(quat<float>) == 4 * sizeof(float)) {
+        const double step = detail::smallest_three_step<Bits, double>();
+        const std::size_t whole = n - n % 2;
+        for (; i < whole; i += 2) {
+            const int rare = detail::packed_simd::pack_smallest_three_2<Bits>(
+                reinterpret_cast<const float*>(in + i), out + i,
+                smallest_three_layout<Bits>::max_level, step, detail::safe_square_sum_min<double>(),
+                detail::max_v<double>);
+            if ((rare & 1) != 0) out[i] = gyro::pack_smallest_three<Bits>(in[i]);
+            if ((rare & 2) != 0) out[i + 1] = gyro::pack_smallest_three<Bits>(in[i + 1]);
+        }
+    }
+#endif
+    for (; i < n; ++i)
         out[i] = gyro::pack_smallest_three<Bits>(in[i]);
 }
 /// unpack_smallest_three<Bits, T>(in[i]) for i < n.
