@@ -883,7 +883,7 @@ inline namespace GYRO_BATCH_ISA_NS { // see detail/batch_isa.hpp
 /// pack_smallest_three<Bits>(in[i]) for i < n.
 /// (64 bits, float, x86 without fused multiply-adds: the fast path two rotations per step in
 /// SSE2, detail/packed_x86.hpp, the rare cases through the single-value function. At 32 and 48
-/// bits the kernel measured no faster than this loop, docs/packed.md.)
+/// bits the kernel did not beat this loop, docs/packed.md.)
 template <int Bits, class T>
 inline void pack_smallest_three(const quat<T>* in, smallest_three_code<Bits>* out,
                                 std::size_t n) noexcept {
