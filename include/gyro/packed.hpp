@@ -13,10 +13,25 @@
 //   one whose decoded rotation is nearest to q, and only codes that decode back into their own
 //   cell (for smallest-three: whose dropped component is still the largest).
 // - NaN, ±∞ and zero input give the format's NaN code, which unpacks to NaN in every component.
+// - Packing is fast in the common case and gives, bit for bit, the code of that careful search
+//   (kept as detail::pack_*_reference): where the candidates can be told apart cheaply (for
+//   smallest-three, every other component more than 16Δ below the largest) they are ranked inline
+//   with the search's own arithmetic, skipping only candidates that provably lose; near ties take
+//   the search itself, out of line. Each packer's comment states its test.
 //
-// Includes: quat.hpp, <array>, <cstddef>, <cstdint>, <cstring>, <limits>, <type_traits>.
+// Batch forms (pointer + count; std::span overloads where GYRO_HAS_SPAN) pack or unpack arrays:
+// out[i] is the single-value result bit for bit. They are scalar loops over the single-value
+// functions, except the float unpacks of smallest-three and half and the float pack of 64-bit
+// smallest-three on x86 targets without fused multiply-adds (SSE2 kernels with the scalar code's
+// exact operations, detail/packed_x86.hpp), all in the inline namespace GYRO_BATCH_ISA_NS (detail/batch_isa.hpp) so that translation units
+// built for different instruction sets link safely.
+//
+// Includes: quat.hpp, detail/batch_isa.hpp, detail/packed_x86.hpp, detail/span.hpp (<span> in C++20), <array>, <cstddef>, <cstdint>, <cstring>, <limits>, <type_traits>.
 #pragma once
 
+#include "detail/batch_isa.hpp"
+#include "detail/packed_x86.hpp"
+#include "detail/span.hpp"
 #include "quat.hpp"
 
 #include <array>
@@ -116,7 +131,8 @@ template <class T> GYRO_HD constexpr quat<T> packed_nan_quat() noexcept {
     return quat<T>::from_wxyz(n, n, n, n);
 }
 /// q/‖q‖ in the working type W, or NaN for zero, NaN and ±∞ (normalize's contract).
-template <class W, class T> GYRO_HD GYRO_CONSTEXPR_MATH quat<W> packed_unit_in(quat<T> q) noexcept {
+template <class W, class T>
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<W> packed_unit_in(quat<T> q) noexcept {
     return normalize(cast_to<W>(q));
 }
 template <class W> GYRO_HD constexpr bool packed_finite_unit(quat<W> u) noexcept {
@@ -248,18 +264,17 @@ template <class T> GYRO_HD constexpr int packed_largest_component(quat<T> q) noe
 }
 } // namespace detail
 
-/// The smallest-three code of the rotation q (Bits = 32, 48 or 64; layout in
-/// smallest_three_layout). q and −q give the same code; a non-unit q codes q/‖q‖; NaN, ±∞ or zero
-/// give smallest_three_layout<Bits>::nan_code. The code is chosen among the 2³ grid neighbours of
-/// q in the cell of its largest component (and of any component within 4Δ of it): the one whose
-/// decoded rotation is nearest to q, among those that decode into their own cell. So
-/// pack(unpack(b)) == b for every code pack produces, and the worst rotation distance of
-/// unpack(pack(q)) from q is within asserted_bound = 2Δ (tested over random sweeps and
-/// the hard cases: all components equal, two equal, near ties, half turns). Costs up to 8 (rarely
-/// 16–32) square roots: docs/packed.md has the speed.
+namespace detail {
+/// The careful search that pack_smallest_three() falls back to (and that its tests compare the
+/// fast path with): in the cell of the largest component and of every component within 16Δ of it,
+/// the 2³ grid neighbours of q; the one whose decoded rotation is nearest to q among those that
+/// decode into their own cell (the decoded dropped component within 8Δ of the decoded largest, and
+/// a grid point with codes in two cells coded only in the cell of its largest component). Nearest
+/// corner first; a corner whose three stored components alone are already farther than the best
+/// so far (by more than the rounding of a decode) is skipped.
 template <int Bits, class T>
-[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH smallest_three_code<Bits>
-pack_smallest_three(quat<T> q) noexcept {
+GYRO_HD GYRO_CONSTEXPR_MATH smallest_three_code<Bits>
+pack_smallest_three_reference(quat<T> q) noexcept {
     using L = smallest_three_layout<Bits>;
     using C = smallest_three_code<Bits>;
     using W = detail::wider_t<T>;
@@ -330,6 +345,134 @@ pack_smallest_three(quat<T> q) noexcept {
     return best_code;
 }
 
+/// pack_smallest_three()'s rare case, out of line: the reference search.
+template <int Bits, class T>
+GYRO_HD GYRO_COLD GYRO_CONSTEXPR_MATH smallest_three_code<Bits>
+pack_smallest_three_rare(quat<T> q) noexcept {
+    return pack_smallest_three_reference<Bits>(q);
+}
+} // namespace detail
+
+/// The smallest-three code of the rotation q (Bits = 32, 48 or 64; layout in
+/// smallest_three_layout). q and −q give the same code; a non-unit q codes q/‖q‖; NaN, ±∞ or zero
+/// give smallest_three_layout<Bits>::nan_code. The code is chosen among the 2³ grid neighbours of
+/// q in the cell of its largest component (and of any component within 16Δ of it): the one whose
+/// decoded rotation is nearest to q, among those that decode into their own cell. So
+/// pack(unpack(b)) == b for every code pack produces, and the worst rotation distance of
+/// unpack(pack(q)) from q is within asserted_bound = 2Δ (tested over random sweeps and
+/// the hard cases: all components equal, two equal, near ties, half turns).
+///
+/// Algorithm: when every other component is more than 16Δ below the largest (almost every
+/// rotation), only the largest component's cell is searched, and every one of its corners is in
+/// range and decodes into its own cell (the stored components move by at most Δ each and the
+/// rebuilt one by at most about 3Δ, far less than the 16Δ gap), so the rules that keep codes stable
+/// hold by themselves. The corners of that one cell are ranked inline with the reference's own
+/// arithmetic and order, the candidate values of each field computed once; a corner is skipped
+/// only where it provably loses (a test without a square root, no looser than the reference's),
+/// so the code is bit for bit that of detail::pack_smallest_three_reference. Only a near tie
+/// between the largest components (rare) takes the out-of-line reference search of every
+/// candidate cell.
+template <int Bits, class T>
+[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH smallest_three_code<Bits>
+pack_smallest_three(quat<T> q) noexcept {
+    using L = smallest_three_layout<Bits>;
+    using C = smallest_three_code<Bits>;
+    using W = detail::wider_t<T>;
+    // u = normalize(q) in W, its usual branch spelled out on scalars (the same operations: the
+    // same bits); a norm outside normalize's safe range (zero, NaN, ±∞, tiny, huge) takes the
+    // reference, which normalizes with rescaling or gives the NaN code.
+    const W qw = W(q.w), qx = W(q.x), qy = W(q.y), qz = W(q.z);
+    const W s2 = (qw * qw + qx * qx) + (qy * qy + qz * qz); // as dot()
+    if (!detail::is_safe_square_sum(s2)) return detail::pack_smallest_three_rare<Bits>(q);
+    const W norm = detail::sqrt(s2);
+    // (scalars throughout, no array of the four components: a compiler packed such arrays into
+    // wide vectors through memory, a stall longer than the work; docs/packed.md)
+    const W ux = qx / norm, uy = qy / norm, uz = qz / norm, uw = qw / norm;
+    const W step = detail::smallest_three_step<Bits, W>();
+    // The largest |component| (first of x, y, z, w on ties) and the second largest, no branches.
+    const W a0 = detail::abs(ux), a1 = detail::abs(uy), a2 = detail::abs(uz), a3 = detail::abs(uw);
+    const bool up1 = a1 > a0, up3 = a3 > a2;
+    const W m01 = up1 ? a1 : a0, l01 = up1 ? a0 : a1, m23 = up3 ? a3 : a2, l23 = up3 ? a2 : a3;
+    const bool hi = m23 > m01;
+    const int top = hi ? (up3 ? 3 : 2) : (up1 ? 1 : 0);
+    const W top_abs = hi ? m23 : m01, other_max = hi ? m01 : m23, other_low = hi ? l23 : l01;
+    const W second = other_max > other_low ? other_max : other_low;
+    // The rare case: another component within 16Δ of the largest (the reference searches its cell).
+    if (!(second < top_abs - W(16) * step)) return detail::pack_smallest_three_rare<Bits>(q);
+    const W top_value = hi ? (up3 ? uw : uz) : (up1 ? uy : ux);
+    const W s = top_value < W(0) ? W(-1) : W(1);
+    const W tx = s * ux, ty = s * uy, tz = s * uz, tw = s * uw; // the target
+    const W tt = s * top_value;
+    const long m = static_cast<long>(L::max_level);
+    // The stored components: the other three in x, y, z, w order.
+    const W t[3] = {top == 0 ? ty : tx, top <= 1 ? tz : ty, top <= 2 ? tw : tz};
+    W err[3][2] = {}, val[3][2] = {}, sd[3][2] = {};
+    long lo[3] = {0, 0, 0};
+    int nearest = 0;
+    for (int k = 0; k < 3; ++k) {
+        const W f = detail::packed_floor_of(t[k] / step);
+        if (t[k] / step - f >= W(0.5)) nearest |= 1 << k;
+        lo[k] = static_cast<long>(f) + m;
+        for (int b = 0; b < 2; ++b) {
+            const long n = lo[k] + b;
+            err[k][b] = t[k] - W(n - m) * step;          // as the reference's partial distance
+            val[k][b] = (W(n) - W(L::max_level)) * step; // as decode_smallest_three
+            // target − decoded, rounded to T as decode rounds it. (+ 0: one compiler vectorized
+            // such a pair of roundings to T and the widenings back to W, then dropped both — a
+            // code other than the reference's; the exact addition keeps the rounding, see
+            // docs/packed.md)
+            const T r = static_cast<T>(val[k][b]) + T(0);
+            sd[k][b] = t[k] - W(r);
+        }
+    }
+    // (in range by the 16Δ gap: |t| < 1/√2 − 8Δ; checked anyway, it costs nothing)
+    for (int k = 0; k < 3; ++k)
+        if (lo[k] < 0 || lo[k] + 1 > 2 * m) return detail::pack_smallest_three_rare<Bits>(q);
+    const C base = (C(top) << (3 * L::bits_per_component)) |
+                   (C(static_cast<std::uint32_t>(lo[0])) << (2 * L::bits_per_component)) |
+                   (C(static_cast<std::uint32_t>(lo[1])) << L::bits_per_component) |
+                   C(static_cast<std::uint32_t>(lo[2]));
+    // Corners nearest first, as the reference. A corner is skipped where its stored components
+    // alone are already farther than the best so far by more than the rounding to T can undo:
+    // √partial > √best + ε_T, tested without a square root as partial > best + 2ε_T·4Δ + ε_T²
+    // (√best ≤ 4Δ for the nearest corner). That skips no corner the reference would take, so the
+    // first nearest corner is the reference's.
+    const W slack = W(8) * W(epsilon<T>()) * step + W(epsilon<T>()) * W(epsilon<T>());
+    C best_code = L::nan_code;
+    W best = std::numeric_limits<W>::infinity();
+    for (int step_no = 0; step_no < 8; ++step_no) {
+        const int corner = step_no ^ nearest;
+        const int b0 = corner & 1, b1 = (corner >> 1) & 1, b2 = (corner >> 2) & 1;
+        W partial = 0;
+        partial += err[0][b0] * err[0][b0];
+        partial += err[1][b1] * err[1][b1];
+        partial += err[2][b2] * err[2][b2];
+        if (partial > best + slack) continue;
+        const W a = val[0][b0], b = val[1][b1], cc = val[2][b2];
+        const W sum = a * a + b * b + cc * cc, rest = W(1) - sum;
+        if (rest < W(0)) return detail::pack_smallest_three_rare<Bits>(q); // (Σ ≤ 3/4 here)
+        const T rd = static_cast<T>(detail::sqrt(rest > W(0) ? rest : W(0)));
+        // target − decoded in x, y, z, w, as scalars (no array: a vector load of scalar stores
+        // stalls)
+        const W dt = tt - W(rd), f0 = sd[0][b0], f1 = sd[1][b1], f2 = sd[2][b2];
+        const W dx = top == 0 ? dt : f0,
+                dy = top == 1   ? dt
+                     : top == 0 ? f0
+                                : f1,
+                dz = top == 2  ? dt
+                     : top < 2 ? f1
+                               : f2,
+                dw = top == 3 ? dt : f2;
+        const W e = dw * dw + dx * dx + dy * dy + dz * dz; // as packed_squared_distance
+        if (e < best) {
+            best = e;
+            best_code = base + ((C(b0) << (2 * L::bits_per_component)) |
+                                (C(b1) << L::bits_per_component) | C(b2));
+        }
+    }
+    return best_code;
+}
+
 /// The canonical unit quaternion of a smallest-three code (w ≥ 0): the three stored components and
 /// the dropped one as √(1 − Σ), evaluated in the wider type and rounded once (unit within 1ε).
 /// The NaN code, and any code with a field of all ones, gives NaN in every component; spare bits
@@ -358,15 +501,11 @@ GYRO_HD GYRO_CONSTEXPR_MATH quat<T> decode_drop_w(const std::array<std::int16_t,
 }
 } // namespace detail
 
-/// "Drop w": the canonical q (w ≥ 0) as x, y, z in 16-bit snorm (n/32767, n ∈ [−32767, 32767]);
-/// w is rebuilt as √(1 − x² − y² − z²). q and −q give the same code, a non-unit q codes q/‖q‖;
-/// NaN, ±∞ or zero give {−32768, −32768, −32768}. The code is the grid neighbour of (x, y, z)
-/// whose decoded rotation is nearest to q among those with x² + y² + z² ≤ 1 in the code's own
-/// integers (so pack(unpack(b)) == b). Worst rotation distance: drop_w_asserted_bound, reached near
-/// half turns (w ≈ 0); far better elsewhere (docs/packed.md has the error by angle).
+namespace detail {
+/// pack_drop_w()'s former search, kept as the reference its tests compare with: the 8 grid
+/// neighbours of (x, y, z), nearest corner first, each decoded and compared with q.
 template <class T>
-[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH std::array<std::int16_t, 3>
-pack_drop_w(quat<T> q) noexcept {
+GYRO_HD GYRO_CONSTEXPR_MATH std::array<std::int16_t, 3> pack_drop_w_reference(quat<T> q) noexcept {
     using W = detail::wider_t<T>;
     quat<W> u = detail::packed_unit_in<W>(q);
     if (!detail::packed_finite_unit(u)) return {-32768, -32768, -32768};
@@ -417,6 +556,81 @@ pack_drop_w(quat<T> q) noexcept {
     return best_code;
 }
 
+} // namespace detail
+
+/// "Drop w": the canonical q (w ≥ 0) as x, y, z in 16-bit snorm (n/32767, n ∈ [−32767, 32767]);
+/// w is rebuilt as √(1 − x² − y² − z²). q and −q give the same code, a non-unit q codes q/‖q‖;
+/// NaN, ±∞ or zero give {−32768, −32768, −32768}. The code is the grid neighbour of (x, y, z)
+/// whose decoded rotation is nearest to q among those with x² + y² + z² ≤ 1 in the code's own
+/// integers (so pack(unpack(b)) == b). Worst rotation distance: drop_w_asserted_bound, reached near
+/// half turns (w ≈ 0); far better elsewhere (docs/packed.md has the error by angle).
+///
+/// Algorithm: the two candidate values n/32767 of each component are computed once, and the 8
+/// corners are ranked with exactly the reference's arithmetic (same decoded values, same distance,
+/// same order); a corner is skipped only where it provably loses (a test without a square root, no
+/// looser than the reference's), so the code is bit for bit that of
+/// detail::pack_drop_w_reference.
+template <class T>
+[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH std::array<std::int16_t, 3>
+pack_drop_w(quat<T> q) noexcept {
+    using W = detail::wider_t<T>;
+    quat<W> u = detail::packed_unit_in<W>(q);
+    if (!detail::packed_finite_unit(u)) return {-32768, -32768, -32768};
+    u = detail::canonical(u);
+    const W v[3] = {u.x, u.y, u.z};
+    long lo[3] = {0, 0, 0};
+    W err[3][2] = {}, val[3][2] = {}; // per component: v − n/32767 and n/32767 (rounded to T)
+    int nearest = 0;
+    for (int i = 0; i < 3; ++i) {
+        const W f = detail::packed_floor_of(v[i] * W(32767));
+        if (v[i] * W(32767) - f >= W(0.5)) nearest |= 1 << i;
+        lo[i] = static_cast<long>(f);
+        for (int b = 0; b < 2; ++b) {
+            const W x = W(lo[i] + b) / W(32767);
+            err[i][b] = v[i] - x;
+            val[i][b] = x;
+        }
+    }
+    // Corners nearest first, as the reference. A corner is skipped where its x, y, z alone are
+    // already farther than the best so far by more than the rounding to T can undo (δ = ε_T):
+    // √partial > √best + δ, tested without a square root as partial > best + δ·(s·best + 1/s)
+    // + δ² with s = 32767 (2√best ≤ s·best + 1/s for every best). That skips no corner the
+    // reference would take, so the first nearest corner is the reference's.
+    const W delta = W(epsilon<T>());
+    std::array<std::int16_t, 3> best_code{0, 0, 0};
+    W best = std::numeric_limits<W>::infinity();
+    for (int step_no = 0; step_no < 8; ++step_no) {
+        const int corner = step_no ^ nearest;
+        const int b0 = corner & 1, b1 = (corner >> 1) & 1, b2 = (corner >> 2) & 1;
+        const long n0 = lo[0] + b0, n1 = lo[1] + b1, n2 = lo[2] + b2;
+        if (n0 < -32767 || n0 > 32767 || n1 < -32767 || n1 > 32767 || n2 < -32767 || n2 > 32767)
+            continue;
+        const long long sum = static_cast<long long>(n0) * n0 + static_cast<long long>(n1) * n1 +
+                              static_cast<long long>(n2) * n2;
+        if (sum > 32767LL * 32767LL) continue;
+        W partial = 0;
+        partial += err[0][b0] * err[0][b0];
+        partial += err[1][b1] * err[1][b1];
+        partial += err[2][b2] * err[2][b2];
+        if (partial > best + delta * (W(32767) * best + W(1) / W(32767)) + delta * delta) continue;
+        if (sum == 32767LL * 32767LL && !detail::packed_stored_canonical(0L, n0, n1, n2)) continue;
+        const W x = val[0][b0], y = val[1][b1], z = val[2][b2];
+        const W rest = W(1) - (x * x + y * y + z * z);
+        const W w = detail::sqrt(rest > W(0) ? rest : W(0));
+        // (+ T(0): keeps each rounding to T, see smallest-three)
+        const T tw = static_cast<T>(w) + T(0), tx = static_cast<T>(x) + T(0),
+                ty = static_cast<T>(y) + T(0), tz = static_cast<T>(z) + T(0);
+        const W e =
+            detail::packed_squared_distance(u, quat<W>::from_wxyz(W(tw), W(tx), W(ty), W(tz)));
+        if (e < best) {
+            best = e;
+            best_code = {static_cast<std::int16_t>(n0), static_cast<std::int16_t>(n1),
+                         static_cast<std::int16_t>(n2)};
+        }
+    }
+    return best_code;
+}
+
 /// The canonical unit quaternion of a drop-w code: w = √(1 − x² − y² − z²) ≥ 0 in the wider type,
 /// rounded once (canonical also at w = 0). −32768 in any component gives NaN in every component.
 template <class T = float>
@@ -454,12 +668,11 @@ template <class W> inline void packed_half_neighbours(W x, std::uint16_t out[2])
 }
 } // namespace detail
 
-/// The canonical q (w ≥ 0) as four IEEE binary16 values in storage order x, y, z, w. q and −q give
-/// the same code, a non-unit q codes q/‖q‖, NaN, ±∞ or zero give four quiet NaNs (0x7e00). The
-/// code is the pair of binary16 neighbours per component (16 candidates) whose normalized rotation
-/// is nearest to q, among those whose own normalization moves no component by an ulp or more (so
-/// pack(unpack(b)) == b). Worst rotation distance: half_asserted_bound.
-template <class T> [[nodiscard]] inline std::array<std::uint16_t, 4> pack_half(quat<T> q) noexcept {
+namespace detail {
+/// pack_half()'s careful search, its fallback and the reference its tests compare with: all 16
+/// combinations of the two binary16 neighbours of each component, each normalized and compared
+/// with q, in corner order, a near tie (distances within 2⁻⁶⁰) decided by the norm nearer to 1.
+template <class T> inline std::array<std::uint16_t, 4> pack_half_reference(quat<T> q) noexcept {
     using W = detail::wider_t<T>;
     quat<W> u = detail::packed_unit_in<W>(q);
     if (!detail::packed_finite_unit(u)) return {0x7e00, 0x7e00, 0x7e00, 0x7e00};
@@ -509,6 +722,142 @@ template <class T> [[nodiscard]] inline std::array<std::uint16_t, 4> pack_half(q
     return best_code;
 }
 
+/// pack_half()'s rare case, out of line.
+template <class T> GYRO_COLD std::array<std::uint16_t, 4> pack_half_rare(quat<T> q) noexcept {
+    return pack_half_reference(q);
+}
+} // namespace detail
+
+/// The canonical q (w ≥ 0) as four IEEE binary16 values in storage order x, y, z, w. q and −q give
+/// the same code, a non-unit q codes q/‖q‖, NaN, ±∞ or zero give four quiet NaNs (0x7e00). The
+/// code is the pair of binary16 neighbours per component (16 candidates) whose normalized rotation
+/// is nearest to q, among those whose own normalization moves no component by an ulp or more (so
+/// pack(unpack(b)) == b). Worst rotation distance: half_asserted_bound.
+///
+/// Algorithm: of two unit candidates d = h/‖h‖, the nearer to u has the larger h·u/‖h‖, so the
+/// 16 combinations are ranked by (h·u)²/‖h‖² without a square root or a normalization, and the
+/// best and the runner-up are found without branches. The best is the code when the reference
+/// would admit it (canonical, and the stability test on its own norm, the reference's
+/// arithmetic) and the runner-up scores more than 2⁻⁴⁰ below it (far beyond the rounding of
+/// either ranking); otherwise (rare) the out-of-line search decides. So the code is bit for bit
+/// that of detail::pack_half_reference.
+template <class T> [[nodiscard]] inline std::array<std::uint16_t, 4> pack_half(quat<T> q) noexcept {
+    using W = detail::wider_t<T>;
+    quat<W> u = detail::packed_unit_in<W>(q);
+    if (!detail::packed_finite_unit(u)) return {0x7e00, 0x7e00, 0x7e00, 0x7e00};
+    u = detail::canonical(u);
+    const W v[4] = {u.x, u.y, u.z, u.w};
+    std::uint16_t nb[4][2];
+    W hv[4][2];
+    for (int i = 0; i < 4; ++i) {
+        detail::packed_half_neighbours(v[i], nb[i]);
+        hv[i][0] = W(half_to_float(nb[i][0]));
+        hv[i][1] = W(half_to_float(nb[i][1]));
+    }
+    // Rank: g = h·u and n2 = ‖h‖² (summed as the reference sums it) per corner.
+    W g[16], n2[16];
+    for (int corner = 0; corner < 16; ++corner) {
+        const W h[4] = {hv[0][corner & 1], hv[1][(corner >> 1) & 1], hv[2][(corner >> 2) & 1],
+                        hv[3][(corner >> 3) & 1]};
+        W n = 0;
+        for (int i = 0; i < 4; ++i)
+            n += h[i] * h[i];
+        g[corner] = h[0] * v[0] + h[1] * v[1] + h[2] * v[2] + h[3] * v[3];
+        n2[corner] = n;
+    }
+    W score[16];
+    for (int corner = 0; corner < 16; ++corner)
+        score[corner] = g[corner] * g[corner] / n2[corner]; // n2 > 0: the rounded code is non-zero
+    // Walk the ranking from the top (the maximum of what is left, first on ties, found without
+    // branches): a candidate the reference would not admit (not canonical, or not stable under
+    // its own normalization: the reference's test and arithmetic) is skipped, as the reference
+    // skips it; the first admitted one is the code if the next in the ranking scores more than
+    // 2⁻⁴⁰ below it. A near tie, or more than four skips (rare), goes to the reference search.
+    unsigned left = 0xffffu;
+    const auto take_best = [&score, &left]() {
+        int pick = 0;
+        W top = -std::numeric_limits<W>::infinity();
+        for (int corner = 0; corner < 16; ++corner) {
+            const bool better = ((left >> corner) & 1u) != 0 && score[corner] > top;
+            top = better ? score[corner] : top;
+            pick = better ? corner : pick;
+        }
+        left &= ~(1u << pick);
+        return pick;
+    };
+    // The usual case: the best and the runner-up, by two maximum trees over the scores (first on
+    // ties). In double the last 4 bits of each (positive) score carry 15 − corner, so the maximum
+    // carries its own index: a change of 16 ulp at most, far inside the 2⁻⁴⁰ that is required
+    // between the two (the exact scores are compared for that).
+    int first = 0, second = 0;
+    if constexpr (std::is_same_v<W, double>) {
+        double key[16];
+        for (int corner = 0; corner < 16; ++corner) {
+            std::uint64_t bits = 0;
+            std::memcpy(&bits, &score[corner], sizeof bits);
+            bits = (bits & ~std::uint64_t(15)) | static_cast<std::uint64_t>(15 - corner);
+            std::memcpy(&key[corner], &bits, sizeof bits);
+        }
+        const auto top_of = [](const double(&k)[16]) {
+            double m8[8], m4[4];
+            for (int i = 0; i < 8; ++i)
+                m8[i] = k[i] > k[i + 8] ? k[i] : k[i + 8];
+            for (int i = 0; i < 4; ++i)
+                m4[i] = m8[i] > m8[i + 4] ? m8[i] : m8[i + 4];
+            const double m2a = m4[0] > m4[2] ? m4[0] : m4[2], m2b = m4[1] > m4[3] ? m4[1] : m4[3];
+            const double m = m2a > m2b ? m2a : m2b;
+            std::uint64_t bits = 0;
+            std::memcpy(&bits, &m, sizeof bits);
+            return 15 - static_cast<int>(bits & 15u);
+        };
+        first = top_of(key);
+        key[first] = -1.0;
+        second = top_of(key);
+    } else {
+        first = 0;
+        second = 1;
+        if (score[1] > score[0]) first = 1, second = 0;
+        for (int corner = 2; corner < 16; ++corner) {
+            const W sc = score[corner];
+            if (sc > score[first]) {
+                second = first;
+                first = corner;
+            } else if (sc > score[second]) {
+                second = corner;
+            }
+        }
+    }
+    for (int tries = 0; tries < 4; ++tries) {
+        int c = first;
+        if (tries == 0) {
+            left &= ~(1u << first);
+        } else {
+            c = take_best();
+        }
+        if (!(g[c] > W(0))) break;
+        const std::array<std::uint16_t, 4> code{nb[0][c & 1], nb[1][(c >> 1) & 1],
+                                                nb[2][(c >> 2) & 1], nb[3][(c >> 3) & 1]};
+        const W h[4] = {hv[0][c & 1], hv[1][(c >> 1) & 1], hv[2][(c >> 2) & 1],
+                        hv[3][(c >> 3) & 1]};
+        if (!detail::packed_stored_canonical(h[3], h[0], h[1], h[2])) continue;
+        const W inv = W(1) / detail::sqrt(n2[c]);
+        bool stable = true;
+        for (std::size_t i = 0; i < 4; ++i) {
+            const W a = h[i] < W(0) ? -h[i] : h[i];
+            const unsigned mag = code[i] & 0x7fffu;
+            const W moved = a * inv - a;
+            const W ulp = moved >= W(0) ? W(half_to_float(static_cast<std::uint16_t>(mag + 1))) - a
+                                        : a - W(half_to_float(static_cast<std::uint16_t>(mag - 1)));
+            stable &= !(a > W(0)) || (moved < W(0) ? -moved : moved) < W(0.75) * ulp;
+        }
+        if (!stable) continue;
+        const int next = tries == 0 ? second : take_best();
+        if (!(score[c] - score[next] > W(0x1p-40))) break;
+        return code;
+    }
+    return detail::pack_half_rare(q);
+}
+
 /// The canonical unit quaternion of four binary16 components (storage order x, y, z, w): converted
 /// exactly, normalized in the wider type, rounded once. Any NaN or ±∞ component, or all zero,
 /// gives NaN in every component.
@@ -516,5 +865,154 @@ template <class T = float>
 [[nodiscard]] inline quat<T> unpack_half(const std::array<std::uint16_t, 4>& bits) noexcept {
     return detail::canonical(detail::decode_half<T>(bits));
 }
+
+// ---- batch forms --------------------------------------------------------------------------------
+// out[i] = the single-value function of in[i], bit for bit, for i < n (in and out must not
+// overlap: a code and a quaternion are different types). Scalar loops: the packers branch on
+// each rotation's cell and near ties, and their results must match the single-value ones exactly.
+#if GYRO_HAS_SPAN
+namespace detail {
+[[nodiscard]] constexpr std::size_t packed_common_size(std::size_t a, std::size_t b) noexcept {
+    return a < b ? a : b;
+}
+} // namespace detail
+#endif
+
+inline namespace GYRO_BATCH_ISA_NS { // see detail/batch_isa.hpp
+
+/// pack_smallest_three<Bits>(in[i]) for i < n.
+/// (64 bits, float, x86 without fused multiply-adds: the fast path two rotations per step in
+/// SSE2, detail/packed_x86.hpp, the rare cases through the single-value function. At 32 and 48
+/// bits the kernel did not beat this loop, docs/packed.md.)
+template <int Bits, class T>
+inline void pack_smallest_three(const quat<T>* in, smallest_three_code<Bits>* out,
+                                std::size_t n) noexcept {
+    std::size_t i = 0;
+#if GYRO_PACKED_X86_UNPACK
+    if constexpr (Bits == 64 && std::is_same_v<T, float> &&
+                  sizeof(quat<float>) == 4 * sizeof(float)) {
+        const double step = detail::smallest_three_step<Bits, double>();
+        const std::size_t whole = n - n % 2;
+        for (; i < whole; i += 2) {
+            const int rare = detail::packed_simd::pack_smallest_three_2<Bits>(
+                reinterpret_cast<const float*>(in + i), out + i,
+                smallest_three_layout<Bits>::max_level, step, detail::safe_square_sum_min<double>(),
+                detail::max_v<double>);
+            if ((rare & 1) != 0) out[i] = gyro::pack_smallest_three<Bits>(in[i]);
+            if ((rare & 2) != 0) out[i + 1] = gyro::pack_smallest_three<Bits>(in[i + 1]);
+        }
+    }
+#endif
+    for (; i < n; ++i)
+        out[i] = gyro::pack_smallest_three<Bits>(in[i]);
+}
+/// unpack_smallest_three<Bits, T>(in[i]) for i < n.
+/// (float, x86 without fused multiply-adds: four codes per step in SSE2, detail/packed_x86.hpp)
+template <int Bits, class T>
+inline void unpack_smallest_three(const smallest_three_code<Bits>* in, quat<T>* out,
+                                  std::size_t n) noexcept {
+    std::size_t i = 0;
+#if GYRO_PACKED_X86_UNPACK
+    if constexpr (std::is_same_v<T, float> && sizeof(quat<float>) == 4 * sizeof(float)) {
+        const double step = detail::smallest_three_step<Bits, double>();
+        const std::size_t whole = n - n % 4;
+        for (; i < whole; i += 4)
+            if (!detail::packed_simd::unpack_smallest_three_4<Bits>(
+                    in + i, reinterpret_cast<float*>(out + i),
+                    smallest_three_layout<Bits>::max_level, step))
+                for (std::size_t k = i; k < i + 4; ++k) // a NaN code or a sum above 1
+                    out[k] = gyro::unpack_smallest_three<Bits, T>(in[k]);
+    }
+#endif
+    for (; i < n; ++i)
+        out[i] = gyro::unpack_smallest_three<Bits, T>(in[i]);
+}
+/// pack_drop_w(in[i]) for i < n.
+template <class T>
+inline void pack_drop_w(const quat<T>* in, std::array<std::int16_t, 3>* out,
+                        std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = gyro::pack_drop_w(in[i]);
+}
+/// unpack_drop_w<T>(in[i]) for i < n.
+template <class T>
+inline void unpack_drop_w(const std::array<std::int16_t, 3>* in, quat<T>* out,
+                          std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = gyro::unpack_drop_w<T>(in[i]);
+}
+/// pack_half(in[i]) for i < n.
+template <class T>
+inline void pack_half(const quat<T>* in, std::array<std::uint16_t, 4>* out,
+                      std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = gyro::pack_half(in[i]);
+}
+/// unpack_half<T>(in[i]) for i < n.
+/// (float, x86 without fused multiply-adds: four codes per step in SSE2, detail/packed_x86.hpp)
+template <class T>
+inline void unpack_half(const std::array<std::uint16_t, 4>* in, quat<T>* out,
+                        std::size_t n) noexcept {
+    std::size_t i = 0;
+#if GYRO_PACKED_X86_UNPACK
+    if constexpr (std::is_same_v<T, float> && sizeof(quat<float>) == 4 * sizeof(float) &&
+                  sizeof(std::array<std::uint16_t, 4>) == 8) {
+        const std::size_t whole = n - n % 4;
+        for (; i < whole; i += 4)
+            if (!detail::packed_simd::unpack_half_4(reinterpret_cast<const std::uint16_t*>(in + i),
+                                                    reinterpret_cast<float*>(out + i)))
+                for (std::size_t k = i; k < i + 4; ++k) // ±∞, NaN or zero
+                    out[k] = gyro::unpack_half<T>(in[k]);
+    }
+#endif
+    for (; i < n; ++i)
+        out[i] = gyro::unpack_half<T>(in[i]);
+}
+
+#if GYRO_HAS_SPAN
+// std::span overloads (C++20): out must be as long as in (GYRO_ASSERT; without assertions only
+// the common length is processed). T is deduced from the quaternion span.
+template <int Bits, class T>
+inline void pack_smallest_three(std::span<const quat<T>> in,
+                                std::span<smallest_three_code<Bits>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "pack_smallest_three(in, out): spans of different sizes");
+    pack_smallest_three<Bits>(in.data(), out.data(),
+                              detail::packed_common_size(in.size(), out.size()));
+}
+template <int Bits, class T>
+inline void unpack_smallest_three(std::span<const smallest_three_code<Bits>> in,
+                                  std::span<quat<T>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(),
+                "unpack_smallest_three(in, out): spans of different sizes");
+    unpack_smallest_three<Bits, T>(in.data(), out.data(),
+                                   detail::packed_common_size(in.size(), out.size()));
+}
+template <class T>
+inline void pack_drop_w(std::span<const quat<T>> in,
+                        std::span<std::array<std::int16_t, 3>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "pack_drop_w(in, out): spans of different sizes");
+    pack_drop_w(in.data(), out.data(), detail::packed_common_size(in.size(), out.size()));
+}
+template <class T>
+inline void unpack_drop_w(std::span<const std::array<std::int16_t, 3>> in,
+                          std::span<quat<T>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "unpack_drop_w(in, out): spans of different sizes");
+    unpack_drop_w<T>(in.data(), out.data(), detail::packed_common_size(in.size(), out.size()));
+}
+template <class T>
+inline void pack_half(std::span<const quat<T>> in,
+                      std::span<std::array<std::uint16_t, 4>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "pack_half(in, out): spans of different sizes");
+    pack_half(in.data(), out.data(), detail::packed_common_size(in.size(), out.size()));
+}
+template <class T>
+inline void unpack_half(std::span<const std::array<std::uint16_t, 4>> in,
+                        std::span<quat<T>> out) noexcept {
+    GYRO_ASSERT(in.size() == out.size(), "unpack_half(in, out): spans of different sizes");
+    unpack_half<T>(in.data(), out.data(), detail::packed_common_size(in.size(), out.size()));
+}
+#endif
+
+} // namespace GYRO_BATCH_ISA_NS
 
 } // namespace gyro
