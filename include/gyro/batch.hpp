@@ -160,6 +160,12 @@ inline void rotate(const quat<T>* unit_qs, const vec3<T>* in, vec3<T>* out,
 /// Pairwise Hamilton products: out[i] = a[i] * b[i] (b[i] applied first). out may be a or b.
 template <class T>
 inline void multiply(const quat<T>* a, const quat<T>* b, quat<T>* out, std::size_t n) noexcept {
+#if defined(GYRO_DETAIL_BATCH_VEXT)
+    if constexpr (detail::vext::aos_simd_v<T>) {
+        detail::vext::multiply(a, b, out, n);
+        return;
+    }
+#endif
 #if defined(GYRO_BATCH_HAVE_SIMD)
     if constexpr (detail::batch_simd_v<T>) {
         detail::simd::multiply(a, b, out, n);
@@ -180,7 +186,7 @@ inline void multiply(const quat<T>* a, const quat<T>* b, quat<T>* out, std::size
 /// out[i] = normalize(in[i]): q/‖q‖, NaN for a zero or non-finite element.
 template <class T> inline void normalize(const quat<T>* in, quat<T>* out, std::size_t n) noexcept {
 #if defined(GYRO_DETAIL_BATCH_VEXT)
-    if constexpr (detail::vext::aos_simd_v<T>) {
+    if constexpr (detail::vext::aos_simd_v<T> || detail::vext::sse2_double_v<T>) {
         detail::vext::normalize(in, out, n);
         return;
     }
@@ -210,7 +216,7 @@ template <class T>
 inline void nlerp(const quat<T>* a, const quat<T>* b, detail::id_t<T> t, quat<T>* out,
                   std::size_t n) noexcept {
 #if defined(GYRO_DETAIL_BATCH_VEXT)
-    if constexpr (detail::vext::aos_simd_v<T>) {
+    if constexpr (detail::vext::aos_simd_v<T> || detail::vext::sse2_double_v<T>) {
         detail::vext::nlerp(a, b, t, out, n);
         return;
     }
@@ -222,7 +228,7 @@ template <class T>
 inline void nlerp(const quat<T>* a, const quat<T>* b, const detail::id_t<T>* t, quat<T>* out,
                   std::size_t n) noexcept {
 #if defined(GYRO_DETAIL_BATCH_VEXT)
-    if constexpr (detail::vext::aos_simd_v<T>) {
+    if constexpr (detail::vext::aos_simd_v<T> || detail::vext::sse2_double_v<T>) {
         detail::vext::nlerp(a, b, t, out, n);
         return;
     }

@@ -5,7 +5,7 @@
 // i. The SIMD paths compute the same operations in the same order on whole registers, written
 // with the GCC/clang vector extensions (explicit SIMD: the arithmetic operators of vector types,
 // __builtin_shufflevector and the hardware square root; no reliance on the auto-vectorizer):
-// - normalize, conjugate, nlerp: arrays of structures, as many quaternions per register as fit
+// - normalize, conjugate, nlerp, multiply (pairwise products): arrays of structures, as many quaternions per register as fit
 //   (x y z w x y z w ...); the dot products by two in-register shuffles per quaternion, whose
 //   sums add the same terms in the same order as dot() (addition commutes exactly); elements
 //   outside normalize()'s safe range (zero, tiny, huge, NaN, ∞) go to the scalar function, out of
@@ -119,6 +119,12 @@ template <class T>
 inline constexpr bool aos_simd_v = std::is_same_v<T, float> || std::is_same_v<T, double>;
 #else
 template <class T> inline constexpr bool aos_simd_v = std::is_same_v<T, float>;
+#endif
+// normalize and nlerp also have SSE2 loops for double (sse2_double below).
+#if GYRO_BATCH_X86_LEVEL < 2
+template <class T> inline constexpr bool sse2_double_v = std::is_same_v<T, double>;
+#else
+template <class T> inline constexpr bool sse2_double_v = false;
 #endif
 
 // The hardware square root of every lane.
@@ -305,6 +311,62 @@ template <class T> inline void normalize(const quat<T>* in, quat<T>* out, std::s
         for (; i < n; ++i)
             out[i] = gyro::normalize(in[i]);
     }
+}
+
+// Lane i ↦ component C of its own quaternion (a broadcast within each group of four).
+template <std::size_t C, class V, std::size_t... I>
+GYRO_FORCEINLINE V spread_component(V v, std::index_sequence<I...>) noexcept {
+    return __builtin_shufflevector(v, v, ((I & ~std::size_t(3)) | C)...);
+}
+// Lane i ↦ lane (i & ~3) | ((i & 3) ^ X): the components of its own quaternion, permuted.
+template <std::size_t X, class V, std::size_t... I>
+GYRO_FORCEINLINE V permute_within(V v, std::index_sequence<I...>) noexcept {
+    return __builtin_shufflevector(v, v, ((I & ~std::size_t(3)) | ((I & 3) ^ X))...);
+}
+// Sign bits for lanes x y z w (1: negate), repeated per quaternion.
+template <class T, int X, int Y, int Z, int W>
+GYRO_FORCEINLINE typename aos<T>::m sign_pattern() noexcept {
+    using U = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
+    constexpr U sign = U(U(1) << (8 * sizeof(T) - 1));
+    const int neg[4] = {X, Y, Z, W};
+    typename aos<T>::m r{};
+    for (int k = 0; k < aos<T>::lanes; ++k)
+        r[k] = neg[k & 3] != 0 ? sign : U(0);
+    return r;
+}
+template <class T>
+GYRO_FORCEINLINE typename aos<T>::v flip(typename aos<T>::v v, typename aos<T>::m signs) noexcept {
+    typename aos<T>::m bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    bits ^= signs;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+}
+
+// Pairwise Hamilton products, the operations of operator* in its order: each output component is
+// ((p₁ ± p₂) ± p₃) ± p₄ left to right, the products formed from broadcast components of a and
+// permuted components of b, the minus signs as sign flips of the products (a − p = a + (−p)
+// exactly).
+template <class T>
+inline void multiply(const quat<T>* a, const quat<T>* b, quat<T>* out, std::size_t n) noexcept {
+    using V = typename aos<T>::v;
+    constexpr std::size_t per = std::size_t(aos<T>::lanes) / 4;
+    constexpr auto idx = std::make_index_sequence<std::size_t(aos<T>::lanes)>{};
+    // lanes x y z w; b permuted: (w z y x), (z w x y), (y x w z)
+    const auto s2 = sign_pattern<T, 0, 1, 0, 1>(), s3 = sign_pattern<T, 0, 0, 1, 1>();
+    const auto s4 = sign_pattern<T, 1, 0, 0, 1>();
+    const std::size_t whole = n - n % per;
+    std::size_t i = 0;
+    for (; i < whole; i += per) {
+        const V va = load(a + i), vb = load(b + i);
+        const V p1 = spread_component<3>(va, idx) * vb;
+        const V p2 = flip<T>(spread_component<0>(va, idx) * permute_within<3>(vb, idx), s2);
+        const V p3 = flip<T>(spread_component<1>(va, idx) * permute_within<2>(vb, idx), s3);
+        const V p4 = flip<T>(spread_component<2>(va, idx) * permute_within<1>(vb, idx), s4);
+        store(out + i, ((p1 + p2) + p3) + p4);
+    }
+    for (; i < n; ++i)
+        out[i] = a[i] * b[i];
 }
 
 template <class T> inline void conjugate(const quat<T>* in, quat<T>* out, std::size_t n) noexcept {

@@ -15,7 +15,8 @@
 //   peel that aligns the output to 64 bytes; SoA likewise when the 3 outputs share an alignment.
 // Many quaternions (AVX-512, and SSE2 float): 4×4 transposes of the quaternions, rotate(q, v)'s
 // arithmetic on whole registers; AVX2: the compiler-vectorized scalar loop (faster there).
-// Pairwise products: the scalar loop (faster than a kernel). Tails: masked (AVX-512) or scalar.
+// Pairwise products: detail/batch_quat.hpp (quaternions side by side in a register); this
+// header's multiply is the scalar loop, for double on SSE2. Tails: masked (AVX-512) or scalar.
 // The benchmarks behind each choice: docs/performance.md.
 //
 // Includes: batch_scalar.hpp, <cstddef>, <cstdint>, <utility>, and <immintrin.h> (AVX2, AVX-512)
@@ -865,10 +866,10 @@ inline void rotate_pairwise(const quat<T>* qs, const vec3<T>* in, vec3<T>* out,
 }
 #endif
 
-/// Pairwise products: the scalar loop (bit-identical to operator*), which compilers vectorize well
-/// at -O3 (a quaternion is 4 lanes already). A transposed AVX-512 kernel (4×4 transposes in and
-/// out around 16 multiply-adds) was slower than the loop. At -O2, g++ compiles the loop and GLM's
-/// `a[i] * b[i]` loop to the same instructions (docs/performance.md).
+/// Pairwise products of double on SSE2: the scalar loop (bit-identical to operator*); float, and
+/// double from AVX2 on, take detail/batch_quat.hpp's kernel (quaternions side by side, operator*'s
+/// operations in its order). A transposed AVX-512 kernel (4×4 transposes in and out around 16
+/// multiply-adds) was slower than both (docs/performance.md).
 template <class T>
 inline void multiply(const quat<T>* a, const quat<T>* b, quat<T>* out, std::size_t n) noexcept {
     multiply_scalar(a, b, out, n);
