@@ -6,10 +6,10 @@
 // with the GCC/clang vector extensions (explicit SIMD: the arithmetic operators of vector types,
 // __builtin_shufflevector and the hardware square root; no reliance on the auto-vectorizer):
 // - normalize, conjugate, nlerp, multiply (pairwise products): arrays of structures, as many
-//   quaternions per register as fit (x y z w x y z w ...); the dot products by two in-register shuffles per quaternion, whose
-//   sums add the same terms in the same order as dot() (addition commutes exactly); elements
-//   outside normalize()'s safe range (zero, tiny, huge, NaN, ∞) go to the scalar function, out of
-//   line.
+//   quaternions per register as fit (x y z w x y z w ...); the dot products by two in-register
+//   shuffles per quaternion, whose sums add the same terms in the same order as dot() (addition
+//   commutes exactly); elements outside normalize()'s safe range (zero, tiny, huge, NaN, ∞) go to
+//   the scalar function, out of line.
 // - slerp: blocks of as many quaternions as a register holds doubles, transposed to one register
 //   per component, and the arithmetic of slerp()'s polynomial kernel (interpolate.hpp) on them,
 //   branch-free like the scalar kernel.
