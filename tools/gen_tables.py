@@ -3,7 +3,7 @@
 
     gen_tables.py accuracy LOG... --doc docs/accuracy.md [--check]
     gen_tables.py accuracy-readme LOG... --doc README.md [--check]   (the README's rows, README_ROWS)
-    gen_tables.py speed RESULTS_DIR --doc docs/performance.md --doc README.md [--check]
+    gen_tables.py speed RESULTS_DIR --doc README.md [--check]
 
 LOG: CTest logs (<build>/Testing/Temporary/LastTest.log) or plain test output. Every accuracy
 measurement a test makes prints one line (tests/support/reference.hpp, error_stats::summary):
