@@ -816,7 +816,10 @@ template <class T> [[nodiscard]] inline std::array<std::uint16_t, 4> pack_half(q
     } else {
         first = 0;
         second = 1;
-        if (score[1] > score[0]) first = 1, second = 0;
+        if (score[1] > score[0]) {
+            first = 1;
+            second = 0;
+        }
         for (int corner = 2; corner < 16; ++corner) {
             const W sc = score[corner];
             if (sc > score[first]) {

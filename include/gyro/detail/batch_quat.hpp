@@ -515,10 +515,11 @@ GYRO_FORCEINLINE dv sin_ratio_lanes(dv tau, dv phi, dv sinc_phi, dv inv_phi,
     kf = select(kf < -max_k, splat(-max_k), kf);
     kf = select(kf > max_k, splat(max_k), kf);
     const dv k = round_lanes(kf);
-    const dm odd = round_lanes(k * 0.5) * 2.0 != k;
+    const dv even = round_lanes(k * 0.5) * 2.0; // k itself when k is even
+    const dm odd = (even < k) | (even > k);
     const dv r = ((x - k * p1) - k * p2) - k * p3;
     const dv far = r * inv_phi * sinc_kernel(r * r, long_set);
-    const dv f = select(k == 0.0, near, select(odd, -far, far));
+    const dv f = select((k >= 0.0) & (k <= 0.0), near, select(odd, -far, far)); // k = 0: near
     return f / sinc_phi;
 }
 
@@ -556,7 +557,10 @@ GYRO_FORCEINLINE soa_block load_block(const quat<double>* q) noexcept {
     constexpr int L = soa_lanes;
     double c[4][L];
     for (int k = 0; k < L; ++k) {
-        c[0][k] = q[k].x, c[1][k] = q[k].y, c[2][k] = q[k].z, c[3][k] = q[k].w;
+        c[0][k] = q[k].x;
+        c[1][k] = q[k].y;
+        c[2][k] = q[k].z;
+        c[3][k] = q[k].w;
     }
     soa_block r{};
     std::memcpy(&r.x, c[0], sizeof(dv));
