@@ -51,8 +51,9 @@
 //   NaN in a vector gives NaN in that output only; NaN in q gives NaN everywhere.
 // - Host only: these functions are not GYRO_HD.
 //
-// Includes: quat.hpp, interpolate.hpp (through detail/batch_quat.hpp), <cstddef>, <type_traits>, <span> (C++20), detail/batch_x86.hpp or
-// detail/batch_neon.hpp (intrinsics headers) for the SIMD paths.
+// Includes: quat.hpp, interpolate.hpp (through detail/batch_quat.hpp), <cstddef>, <type_traits>,
+// <span> (C++20), detail/batch_x86.hpp or detail/batch_neon.hpp (intrinsics headers) for the SIMD
+// paths.
 #pragma once
 
 #include "detail/batch_scalar.hpp"

@@ -1,5 +1,5 @@
 // gyro/detail/batch_quat.hpp — the array forms of the per-quaternion operations of batch.hpp
-// (internal): normalize, conjugate, to_matrix, nlerp and slerp over arrays.
+// (internal): normalize, conjugate, to_matrix, nlerp, slerp and pairwise products over arrays.
 //
 // The scalar loops (*_scalar) define the results: out[i] is the single-value function of element
 // i. The SIMD paths compute the same operations in the same order on whole registers, written
@@ -12,8 +12,9 @@
 //   the scalar function, out of line.
 // - slerp: blocks of as many quaternions as a register holds doubles, transposed to one register
 //   per component, and the arithmetic of slerp()'s polynomial kernel (interpolate.hpp) on them,
-//   branch-free like the scalar kernel.
-// - to_matrix: the scalar loop (the stores of nine entries per quaternion dominate).
+//   with selects like the scalar kernel; one branch per block leaves out the extrapolation terms
+//   when every t of the block is in [0, 1] (there they are exactly the k = 0 case).
+// - to_matrix: the scalar loop (nine entries per quaternion do not fit a register's lanes).
 // Results equal the single-value functions bit for bit unless the compiler contracts a
 // multiply-add into an FMA in one and not the other (then within the single-value functions'
 // bounds). x86 with GCC or clang only (double on SSE2: SSE2 intrinsics, a quaternion in two
