@@ -506,25 +506,13 @@ template <class T> struct elementwise_inputs {
 };
 
 /// The batch result against the single-value one: the same bits without contraction; with it,
-/// every finite component within `k` ε of the result's scale, and the others identical (NaN where
-/// the single-value function gives NaN, the same infinity).
-template <class T>::testing::AssertionResult same_result(quat<T> got, quat<T> want, double k) {
-    const T g[4] = {got.x, got.y, got.z, got.w}, w[4] = {want.x, want.y, want.z, want.w};
-    double scale = 1;
-    for (const T c : w)
-        if (std::isfinite(c)) scale = std::max(scale, std::abs(static_cast<double>(c)));
-    const double tol = k * static_cast<double>(gyro::epsilon<T>()) * scale;
-    for (int c = 0; c < 4; ++c) {
-        const bool both_finite = std::isfinite(g[c]) && std::isfinite(w[c]);
-        const bool ok =
-            !gyro_test::fp_contraction || !both_finite
-                ? identical(g[c], w[c])
-                : std::abs(static_cast<double>(g[c]) - static_cast<double>(w[c])) <= tol;
-        if (!ok)
-            return ::testing::AssertionFailure()
-                   << "got " << describe(got, vec3<T>{}) << " want " << describe(want, vec3<T>{});
-    }
-    return ::testing::AssertionSuccess();
+/// every finite component within `k` ε of the result's scale (support/contraction.hpp).
+template <class X>::testing::AssertionResult same_result(const X& got, const X& want, double k) {
+    using T = std::decay_t<decltype(parts(want)[0])>;
+    T scale = 1;
+    for (const T c : parts(want))
+        if (std::isfinite(c)) scale = std::max(scale, std::abs(c));
+    return same_bits_up_to_contraction(got, want, static_cast<T>(k) * gyro::epsilon<T>() * scale);
 }
 
 TYPED_TEST(batch_typed, elementwise_forms_equal_the_single_value_functions_at_every_length) {
@@ -547,12 +535,8 @@ TYPED_TEST(batch_typed, elementwise_forms_equal_the_single_value_functions_at_ev
                 << "conjugate n=" << n << " i=" << i;
         gyro::to_matrix(in.b.data(), m.data(), n);
         for (std::size_t i = 0; i < n; ++i) {
-            const mat3<T> want = gyro::to_matrix(in.b[i]);
-            for (int e = 0; e < 9; e += 3)
-                ASSERT_TRUE(
-                    same_result(quat<T>::from_xyzw(m[i].e[e], m[i].e[e + 1], m[i].e[e + 2], 0),
-                                quat<T>::from_xyzw(want.e[e], want.e[e + 1], want.e[e + 2], 0), k))
-                    << "to_matrix n=" << n << " i=" << i;
+            ASSERT_TRUE(same_result(m[i], gyro::to_matrix(in.b[i]), k))
+                << "to_matrix n=" << n << " i=" << i;
         }
         gyro::nlerp(in.a.data(), in.b.data(), T(0.375), out.data(), n);
         for (std::size_t i = 0; i < n; ++i)

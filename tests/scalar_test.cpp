@@ -10,7 +10,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <random>
 #include <type_traits>
 
 namespace {
@@ -160,3 +162,42 @@ TYPED_TEST(Scalar, the_wider_evaluation_type_is_double_for_float_only) {
 }
 
 } // namespace
+
+// detail::atan2_for_float: the atan2 of the float Euler conversions (evaluated in double, then
+// rounded to float). Within a few double ulps of std::atan2, atan2's signs of zero, NaN for NaN.
+TEST(ScalarAtan2ForFloat, is_within_a_few_double_ulps_of_atan2_with_its_zeros_and_nan) {
+    using gyro::detail::atan2_for_float;
+    std::mt19937_64 g(2024);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), e(-30.0, 30.0);
+    double worst = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const double y = u(g) * std::exp2(e(g)), x = u(g) * std::exp2(e(g));
+        const double want = std::atan2(y, x), got = atan2_for_float(y, x);
+        const double ulps = std::fabs(got - want) / (std::numeric_limits<double>::epsilon() *
+                                                     std::fmax(std::fabs(want), 1e-300));
+        worst = std::fmax(worst, ulps);
+        // rounded to float, the result is the float of glibc's atan2 or its neighbour (a double
+        // rounding right at a float midpoint)
+        EXPECT_LE(std::fabs(static_cast<float>(got) - static_cast<float>(want)),
+                  std::numeric_limits<float>::epsilon() * static_cast<float>(std::fabs(want)))
+            << y << " " << x;
+    }
+    EXPECT_LE(worst, 4.0);
+    std::printf("[gyro] atan2_for_float vs atan2: worst %.2f double ulps over 2e5 pairs\n", worst);
+    const double pi = 3.14159265358979323846, z = 0.0,
+                 nan = std::numeric_limits<double>::quiet_NaN();
+    const auto same = [](double a, double b) {
+        return !(a < b) && !(b < a) && std::signbit(a) == std::signbit(b);
+    };
+    EXPECT_TRUE(same(atan2_for_float(z, z), 0.0));
+    EXPECT_TRUE(same(atan2_for_float(-z, z), -0.0));
+    EXPECT_TRUE(same(atan2_for_float(z, -z), pi));
+    EXPECT_TRUE(same(atan2_for_float(-z, -z), -pi));
+    EXPECT_TRUE(same(atan2_for_float(1.0, z), pi / 2));
+    EXPECT_TRUE(same(atan2_for_float(-1.0, -z), -pi / 2));
+    EXPECT_TRUE(same(atan2_for_float(z, -2.0), pi));
+    EXPECT_TRUE(same(atan2_for_float(1.0, 1.0), pi / 4));
+    EXPECT_TRUE(std::isnan(atan2_for_float(nan, 1.0)));
+    EXPECT_TRUE(std::isnan(atan2_for_float(1.0, nan)));
+    EXPECT_TRUE(std::isnan(atan2_for_float(nan, z)));
+}

@@ -114,6 +114,51 @@ TYPED_TEST(QuatGlm, batch_multiply_matches_glm_products_to_target) {
     }
 }
 
+TYPED_TEST(QuatGlm, batch_elementwise_forms_match_glm_loops_to_the_single_call_bounds) {
+    // The array forms against GLM's per-element calls, with the bounds of the single-value GLM
+    // tests above and in interpolate_glm_test.cpp: normalize 2ε (q/n vs q·(1/n)), to_matrix 3ε
+    // (mat3_cast's reduced diagonal), conjugate exactly, slerp within 8ε in angle away from
+    // a·b ≈ 0 (where both arcs are shortest), nlerp within 4ε of normalize(lerp(a, ±b, t)) (the
+    // lerp in the same order, then q/n vs q·(1/n)).
+    using T = TypeParam;
+    for (const std::size_t n :
+         {std::size_t(1), std::size_t(7), std::size_t(64), std::size_t(1001)}) {
+        const auto as = random_unit_quats<T>(n, 111 + n), bs = random_unit_quats<T>(n, 112 + n);
+        std::vector<quat<T>> out(n), drifted(n);
+        std::vector<mat3<T>> ms(n);
+        std::vector<T> ts(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            drifted[i] = as[i] * T(1.0625);
+            ts[i] = T(i % 11) / T(10);
+        }
+        gyro::normalize(drifted.data(), out.data(), n);
+        for (std::size_t i = 0; i < n; ++i)
+            EXPECT_LE(max_abs_diff(out[i], from_glm(glm::normalize(to_glm(drifted[i])))), tol<T>(2))
+                << "normalize n=" << n << " i=" << i;
+        gyro::conjugate(as.data(), out.data(), n);
+        for (std::size_t i = 0; i < n; ++i)
+            EXPECT_EQ(out[i], from_glm(glm::conjugate(to_glm(as[i])))) << "n=" << n << " i=" << i;
+        gyro::to_matrix(as.data(), ms.data(), n);
+        for (std::size_t i = 0; i < n; ++i)
+            EXPECT_LE(max_abs_diff(ms[i], from_glm(glm::mat3_cast(to_glm(as[i])))), tol<T>(3))
+                << "to_matrix n=" << n << " i=" << i;
+        gyro::slerp(as.data(), bs.data(), ts.data(), out.data(), n);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (std::fabs(gyro::dot(as[i], bs[i])) <= tol<T>(4)) continue;
+            const quat<T> g = from_glm(glm::slerp(to_glm(as[i]), to_glm(bs[i]), ts[i]));
+            EXPECT_LE(gyro::angle(out[i], g), tol<T>(8)) << "slerp n=" << n << " i=" << i;
+        }
+        gyro::nlerp(as.data(), bs.data(), ts.data(), out.data(), n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const glm_quat<T> a = to_glm(as[i]), b = to_glm(bs[i]);
+            const glm_quat<T> g =
+                glm::normalize(glm::lerp(a, glm::dot(a, b) < T(0) ? -b : b, ts[i]));
+            EXPECT_LE(max_abs_diff(out[i], from_glm(g)), tol<T>(4))
+                << "nlerp n=" << n << " i=" << i;
+        }
+    }
+}
+
 TYPED_TEST(QuatGlm, conjugate_dot_length_and_inverse_match_glm) {
     using T = TypeParam;
     for (const auto& q : inputs<T>(103)) {

@@ -15,6 +15,8 @@
 // - equal_up_to_contraction(a, b, tolerance): an AssertionResult — a == b component by component
 //   (operator==, so −0 equals +0) without contraction; with it, every |a_i − b_i| ≤ tolerance,
 //   where the test states tolerance in ε of the operands' scale.
+// - same_bits_up_to_contraction(a, b, tolerance): the same with same_scalar's "exactly" (sign of
+//   zero, NaN matches NaN) without contraction, and non-finite components compared exactly with it.
 //
 // Includes: support/edge_cases.hpp, support/reference.hpp, <gtest/gtest.h>, <cmath>, <string>.
 #pragma once
@@ -57,6 +59,23 @@ template <class X, class T>
                    << describe(a) << " vs " << describe(b) << " differ in component " << i
                    << (fp_contraction ? " by more than " + describe(tolerance)
                                       : std::string(" (no contraction: must be equal)"));
+    }
+    return ::testing::AssertionSuccess();
+}
+
+/// same_scalar in every component (the same value and sign of zero, or both NaN); where
+/// fp_contraction, components finite in both within tolerance instead, the others still
+/// same_scalar (the same infinity, NaN where the other is NaN).
+template <class X, class T>
+::testing::AssertionResult same_bits_up_to_contraction(const X& a, const X& b, T tolerance) {
+    const auto pa = parts(a), pb = parts(b);
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+        const bool finite = std::isfinite(pa[i]) && std::isfinite(pb[i]);
+        const bool ok = fp_contraction && finite ? std::fabs(pa[i] - pb[i]) <= tolerance
+                                                 : same_scalar(pa[i], pb[i]);
+        if (!ok)
+            return ::testing::AssertionFailure()
+                   << describe(a) << " vs " << describe(b) << " differ in component " << i;
     }
     return ::testing::AssertionSuccess();
 }

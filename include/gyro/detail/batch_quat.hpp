@@ -220,6 +220,26 @@ template <class T> GYRO_FORCEINLINE typename aos<T>::v spread_t(const T* t) noex
     }
 }
 
+// Sign bits for lanes x y z w (1: negate), repeated per quaternion.
+template <class T, int X, int Y, int Z, int W>
+GYRO_FORCEINLINE typename aos<T>::m sign_pattern() noexcept {
+    using U = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
+    constexpr U sign = U(U(1) << (8 * sizeof(T) - 1));
+    const int neg[4] = {X, Y, Z, W};
+    typename aos<T>::m r{};
+    for (int k = 0; k < aos<T>::lanes; ++k)
+        r[k] = neg[k & 3] != 0 ? sign : U(0);
+    return r;
+}
+template <class T>
+GYRO_FORCEINLINE typename aos<T>::v flip(typename aos<T>::v v, typename aos<T>::m signs) noexcept {
+    typename aos<T>::m bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    bits ^= signs;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+}
+
 template <class T> GYRO_FORCEINLINE bool safe_sums(typename aos<T>::v s) noexcept {
     return all_set((s >= safe_square_sum_min<T>()) & (s <= max_v<T>));
 }
@@ -324,26 +344,6 @@ template <std::size_t X, class V, std::size_t... I>
 GYRO_FORCEINLINE V permute_within(V v, std::index_sequence<I...>) noexcept {
     return __builtin_shufflevector(v, v, ((I & ~std::size_t(3)) | ((I & 3) ^ X))...);
 }
-// Sign bits for lanes x y z w (1: negate), repeated per quaternion.
-template <class T, int X, int Y, int Z, int W>
-GYRO_FORCEINLINE typename aos<T>::m sign_pattern() noexcept {
-    using U = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
-    constexpr U sign = U(U(1) << (8 * sizeof(T) - 1));
-    const int neg[4] = {X, Y, Z, W};
-    typename aos<T>::m r{};
-    for (int k = 0; k < aos<T>::lanes; ++k)
-        r[k] = neg[k & 3] != 0 ? sign : U(0);
-    return r;
-}
-template <class T>
-GYRO_FORCEINLINE typename aos<T>::v flip(typename aos<T>::v v, typename aos<T>::m signs) noexcept {
-    typename aos<T>::m bits;
-    std::memcpy(&bits, &v, sizeof bits);
-    bits ^= signs;
-    std::memcpy(&v, &bits, sizeof v);
-    return v;
-}
-
 // Pairwise Hamilton products, the operations of operator* in its order: each output component is
 // ((p₁ ± p₂) ± p₃) ± p₄ left to right, the products formed from broadcast components of a and
 // permuted components of b, the minus signs as sign flips of the products (a − p = a + (−p)
@@ -371,21 +371,12 @@ inline void multiply(const quat<T>* a, const quat<T>* b, quat<T>* out, std::size
 }
 
 template <class T> inline void conjugate(const quat<T>* in, quat<T>* out, std::size_t n) noexcept {
-    using M = typename aos<T>::m;
-    using U = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
-    constexpr U sign = U(U(1) << (8 * sizeof(T) - 1));
-    M flip;
-    for (int k = 0; k < aos<T>::lanes; ++k)
-        flip[k] = (k & 3) == 3 ? U(0) : sign;
+    const auto xyz = sign_pattern<T, 1, 1, 1, 0>(); // −x exactly, NaN included
     constexpr std::size_t per = std::size_t(aos<T>::lanes) / 4;
     const std::size_t whole = n - n % per;
     std::size_t i = 0;
-    for (; i < whole; i += per) {
-        M v;
-        std::memcpy(&v, static_cast<const void*>(in + i), sizeof v);
-        v ^= flip; // the sign bits of x, y, z: -x exactly, NaN included
-        std::memcpy(static_cast<void*>(out + i), &v, sizeof v);
-    }
+    for (; i < whole; i += per)
+        store(out + i, flip<T>(load(in + i), xyz));
     for (; i < n; ++i)
         out[i] = gyro::conjugate(in[i]);
 }
@@ -395,18 +386,11 @@ template <class T>
 GYRO_FORCEINLINE void nlerp_block(const quat<T>* a, const quat<T>* b, typename aos<T>::v t,
                                   quat<T>* out) noexcept {
     using V = typename aos<T>::v;
-    using M = typename aos<T>::m;
     const V va = load(a), vb = load(b);
     const V u = T(1) - t;
     const V tb = t * vb;
     const V d = quat_sums<T>(va * vb);
-    M bits;
-    std::memcpy(&bits, &tb, sizeof bits);
-    using U = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
-    constexpr U sign = U(U(1) << (8 * sizeof(T) - 1));
-    bits ^= (d < T(0)) & sign; // −tb where a·b < 0: a sign flip, exact
-    V r;
-    std::memcpy(&r, &bits, sizeof r);
+    const V r = flip<T>(tb, (d < T(0)) & sign_pattern<T, 1, 1, 1, 1>()); // −tb where a·b < 0
     const V q = u * va + r;
     const V s = quat_sums<T>(q * q);
     if (GYRO_LIKELY(safe_sums<T>(s))) {
