@@ -449,16 +449,26 @@ GYRO_HD GYRO_COLD GYRO_CONSTEXPR_MATH quat<T> from_axis_angle_rare(vec3<T> axis,
 template <class T>
 GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<T> quat<T>::from_axis_angle(vec3<T> axis,
                                                                               T angle) noexcept {
-    // An axis of ordinary length (its squared norm in the safe range: not zero, tiny, huge or
-    // NaN) needs no check: one square root, one division. The rest goes out of line.
+    // The sine and cosine first, so that the libm call starts before the axis is looked at.
+    const T h = angle / T(2);
+    const T sh = detail::sin(h), ch = detail::cos(h);
     const T s = dot(axis, axis);
-    if (GYRO_LIKELY(detail::is_safe_square_sum(s))) {
-        const T h = angle / T(2);
-        const vec3<T> v = (detail::sin(h) / detail::sqrt(s)) * axis;
-        // At angle ±0 the identity exactly: + 0 turns the −0 of a negative axis component into +0.
-        return from_scalar_vector(detail::cos(h), detail::is_zero(angle) ? v + vec3<T>{} : v);
+    const T d = s - T(1);
+    vec3<T> v;
+    if (std::is_floating_point_v<T> && GYRO_LIKELY(detail::abs(d) <= T(8) * detail::epsilon_v<T>)) {
+        // A unit axis (to rounding): 1/‖axis‖ = 1 − d/2 + 3d²/8 − …, d = ‖axis‖² − 1 (exact),
+        // and 3d²/8 ≤ 24ε² is invisible — no square root, no division. (Float, double and long
+        // double only: a user scalar keeps the exact quotient and its derivatives.)
+        v = (sh * (T(1) - d / T(2))) * axis;
+    } else if (GYRO_LIKELY(detail::is_safe_square_sum(s))) {
+        // Any other axis of ordinary length (its squared norm in the safe range: not zero, tiny,
+        // huge or NaN): one square root, one division. The rest goes out of line.
+        v = (sh / detail::sqrt(s)) * axis;
+    } else {
+        return detail::from_axis_angle_rare(axis, angle);
     }
-    return detail::from_axis_angle_rare(axis, angle);
+    // At angle ±0 the identity exactly: + 0 turns the −0 of a negative axis component into +0.
+    return from_scalar_vector(ch, detail::is_zero(angle) ? v + vec3<T>{} : v);
 }
 
 template <class T>
@@ -587,17 +597,20 @@ template <class T>
     if (!in_range) q = normalize(q);
     const W n = in_range ? detail::sqrt(s) : W(1);
     const W sn = q.w < W(0) ? -n : n;
-    // canonical() after rounding: it settles w = 0 (a half turn, or a tiny w rounded to 0).
+    quat<T> r;
     if constexpr (!std::is_same_v<W, T>) {
         // Float: one reciprocal in double and four products; its extra rounding is 2⁻²⁹ of a float ulp.
-        const W r = W(1) / sn;
-        return detail::canonical(
-            quat<T>::from_wxyz(static_cast<T>(q.w * r), static_cast<T>(q.x * r),
-                               static_cast<T>(q.y * r), static_cast<T>(q.z * r)));
+        const W inv = W(1) / sn;
+        r = quat<T>::from_wxyz(static_cast<T>(q.w * inv), static_cast<T>(q.x * inv),
+                               static_cast<T>(q.y * inv), static_cast<T>(q.z * inv));
     } else {
         // Four divisions, not a reciprocal: one rounding fewer in the working precision.
-        return detail::canonical(quat<T>::from_wxyz(q.w / sn, q.x / sn, q.y / sn, q.z / sn));
+        r = quat<T>::from_wxyz(q.w / sn, q.x / sn, q.y / sn, q.z / sn);
     }
+    // w's sign is folded into sn, so w ≥ 0 or NaN here: canonical() has something to do only when
+    // w is ±0 (a half turn, or a tiny w rounded to 0). Testing for that alone keeps its sign
+    // comparisons off the common path.
+    return detail::is_zero(r.w) ? detail::canonical(r) : r;
 }
 
 } // namespace gyro
