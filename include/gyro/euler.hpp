@@ -5,7 +5,8 @@
 // Conventions (docs/euler.md has the table of all 24, docs/conventions.md §7 the reasons):
 // - The convention is always explicit: a template argument, `to_euler<euler_convention::
 //   intrinsic_zyx>(q)`, or a run-time value, `to_euler(q, c)` (read from a file with
-//   parse_euler_convention()). Both give bit-identical results.
+//   parse_euler_convention()). Both give bit-identical results (within a rounding where the
+//   compiler fuses multiply-adds: docs/accuracy.md).
 // - euler_angles<T>{first, second, third}, radians: `first` is the angle of the rotation applied
 //   first, about the first axis of the name. Intrinsic xyz (a, b, c) is R = Rx(a)·Ry(b)·Rz(c) (about
 //   x, then the new y, then the newest z); extrinsic xyz (a, b, c) is R = Rz(c)·Ry(b)·Rx(a) (about
@@ -212,17 +213,19 @@ template <class T> GYRO_HD GYRO_CONSTEXPR_MATH T arg_of(T re, T im) noexcept {
 // atan2 in the working precision W; Narrow: W is double for a float result, and the polynomial
 // atan2_for_float (scalar.hpp) replaces libm's, at a fraction of its cost and without a visible
 // difference after the rounding to float.
-template <bool Narrow, class W> GYRO_HD GYRO_CONSTEXPR_MATH W atan2_w(W y, W x) noexcept {
+template <bool Narrow, class W>
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH W atan2_w(W y, W x) noexcept {
     if constexpr (Narrow)
         return atan2_for_float(y, x);
     else
         return detail::atan2(y, x);
 }
-template <bool Narrow, class W> GYRO_HD GYRO_CONSTEXPR_MATH W arg_of_w(W re, W im) noexcept {
+template <bool Narrow, class W>
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH W arg_of_w(W re, W im) noexcept {
     return atan2_w<Narrow>(im + W(0), re);
 }
 // hypot without spurious overflow or underflow.
-template <class T> GYRO_HD GYRO_CONSTEXPR_MATH T hypot2(T a, T b) noexcept {
+template <class T> GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH T hypot2(T a, T b) noexcept {
     return length(vec2<T>{a, b});
 }
 
@@ -233,8 +236,8 @@ template <class T> struct euler_result {
 // The unit quaternion of R_i(p0)·R_j(p1)·R_m(p2) (either sign), from the cosines and sines of the
 // half angles.
 template <class T>
-GYRO_HD constexpr quat<T> euler_to_quat_sc(euler_layout L, T c0, T s0, T c1, T s1, T c2,
-                                           T s2) noexcept {
+GYRO_HD GYRO_FORCEINLINE constexpr quat<T> euler_to_quat_sc(euler_layout L, T c0, T s0, T c1, T s1,
+                                                            T c2, T s2) noexcept {
     T w{0}, vi{0}, vj{0}, vk{0};
     if (L.proper) {
         // (c0, s0 e_i)(c1, s1 e_j)(c2, s2 e_i): the outer pair only enters through its half-angle
@@ -260,7 +263,8 @@ GYRO_HD constexpr quat<T> euler_to_quat_sc(euler_layout L, T c0, T s0, T c1, T s
 // The unit quaternion of R_i(p0)·R_j(p1)·R_m(p2) (either sign): the half angles' cosines and sines
 // in S, the products in W.
 template <class W, class S>
-GYRO_HD GYRO_CONSTEXPR_MATH quat<W> euler_to_quat(euler_layout L, S p0, S p1, S p2) noexcept {
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<W> euler_to_quat(euler_layout L, S p0, S p1,
+                                                                   S p2) noexcept {
     const S h0 = p0 / S(2), h1 = p1 / S(2), h2 = p2 / S(2);
     return euler_to_quat_sc(L, W(detail::cos(h0)), W(detail::sin(h0)), W(detail::cos(h1)),
                             W(detail::sin(h1)), W(detail::cos(h2)), W(detail::sin(h2)));
@@ -276,7 +280,8 @@ template <class T> GYRO_HD constexpr T relabel_sign(euler_layout L, int r) noexc
 
 // The rotation matrix of R_i(p0)·R_j(p1)·R_m(p2).
 template <class T>
-GYRO_HD GYRO_CONSTEXPR_MATH mat3<T> euler_to_matrix(euler_layout L, T p0, T p1, T p2) noexcept {
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH mat3<T> euler_to_matrix(euler_layout L, T p0, T p1,
+                                                                     T p2) noexcept {
     const T c0 = detail::cos(p0), s0 = detail::sin(p0);
     const T c1 = detail::cos(p1), s1 = detail::sin(p1);
     const T c2 = detail::cos(p2), s2 = negate_if(!L.proper && L.odd, detail::sin(p2));
@@ -337,7 +342,8 @@ GYRO_HD constexpr half_angle_pairs<T> pairs_of(euler_layout L, quat<T> q) noexce
 // Narrow: the result is rounded to float afterwards (T is double, the float path's working
 // precision): the polynomial atan2.
 template <class T, bool Narrow = false>
-GYRO_HD GYRO_CONSTEXPR_MATH euler_result<T> quat_to_euler(euler_layout L, quat<T> q) noexcept {
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH euler_result<T> quat_to_euler(euler_layout L,
+                                                                           quat<T> q) noexcept {
     const half_angle_pairs<T> h = pairs_of(L, q);
     const T kept = hypot2(h.w, h.a), lost = hypot2(h.b, h.c);
     const T ec = negate_if(L.odd, h.c); // so that θ− = arg(b + i·ec)
@@ -392,8 +398,8 @@ GYRO_HD GYRO_CONSTEXPR_MATH euler_result<T> quat_to_euler(euler_layout L, quat<T
 // other, and p2 from the 2×2 block of R_x(−p0)·n, which stays well conditioned at every distance
 // from gimbal lock (the error of p0 there is compensated, not amplified).
 template <class T, bool Narrow = false>
-GYRO_HD GYRO_CONSTEXPR_MATH euler_result<T> matrix_to_euler(euler_layout L,
-                                                            const mat3<T>& m) noexcept {
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH euler_result<T>
+matrix_to_euler(euler_layout L, const mat3<T>& m) noexcept {
     const int idx[3] = {L.i, L.j, L.k};
     T n[3][3]{};
     for (int r = 0; r < 3; ++r)
@@ -454,25 +460,24 @@ GYRO_HD constexpr euler_result<T> to_layout(euler_layout L, euler_angles<T> e) n
 }
 
 // The public conversions, for a layout known at compile time or at run time: widen to the working
-// precision, convert, round once to T.
-// Euler → quaternion for float: the cosines and sines in float (each within half an ulp of the
-// float half angle, which is exact), every product and sum in double, one rounding at the end —
-// as accurate as the whole evaluation in double (the to_quat target) at float's cost of the trig
-// calls. Other scalars evaluate everything in their working precision.
+// precision, convert, round once to T. Always inlined, so that a layout known at compile time
+// folds away (g++ -O2 left these out of line, taking the layout at run time); the run-time
+// conventions below call them from one out-of-line function each.
+// Euler → quaternion, every scalar in its own precision (float too, like GLM): the cosines and
+// sines of the half angles (each within half an ulp; halving is exact), then the products of
+// three and the sums: within the 3ε (float) / 4ε (double) to_quat target, float with the same
+// margin as double, at the cost of the trig calls alone (no conversions to and from double).
 template <class T>
-GYRO_HD GYRO_CONSTEXPR_MATH quat<T> to_quat_in(euler_layout L, euler_angles<T> e) noexcept {
-    using W = wider_t<T>;
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<T> to_quat_in(euler_layout L,
+                                                                euler_angles<T> e) noexcept {
     const euler_result<T> p = to_layout(L, e);
-    using S = std::conditional_t<std::is_same_v<T, float>, T, W>;
-    const quat<W> r =
-        euler_to_quat<W>(L, static_cast<S>(p.p0), static_cast<S>(p.p1), static_cast<S>(p.p2));
-    // canonical() after rounding (a tiny w could round to 0); + 0 turns −0 into +0.
-    const quat<T> q = canonical(quat<T>::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x),
-                                                   static_cast<T>(r.y), static_cast<T>(r.z)));
+    // canonical() (w ≥ 0; a tiny w may have rounded to 0); + 0 turns −0 into +0.
+    const quat<T> q = canonical(euler_to_quat<T>(L, p.p0, p.p1, p.p2));
     return quat<T>::from_wxyz(q.w + T(0), q.x + T(0), q.y + T(0), q.z + T(0));
 }
 template <class T>
-GYRO_HD GYRO_CONSTEXPR_MATH mat3<T> to_matrix_in(euler_layout L, euler_angles<T> e) noexcept {
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH mat3<T> to_matrix_in(euler_layout L,
+                                                                  euler_angles<T> e) noexcept {
     using W = wider_t<T>;
     const euler_result<T> p = to_layout(L, e);
     const mat3<W> r =
@@ -484,21 +489,24 @@ GYRO_HD GYRO_CONSTEXPR_MATH mat3<T> to_matrix_in(euler_layout L, euler_angles<T>
 }
 // q in the working precision W, divided by its norm only where its squares would under- or
 // overflow (the formulas are scale-invariant; a unit q is used exactly as it is).
-template <class W, class T> GYRO_HD GYRO_CONSTEXPR_MATH quat<W> working_quat(quat<T> q) noexcept {
+template <class W, class T>
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<W> working_quat(quat<T> q) noexcept {
     const quat<W> r = quat<W>::from_wxyz(static_cast<W>(q.w), static_cast<W>(q.x),
                                          static_cast<W>(q.y), static_cast<W>(q.z));
     // normalize(): 0, Inf, NaN give NaN components; a finite q whose norm overflows is scaled first.
     return is_safe_square_sum(dot(r, r)) ? r : normalize(r);
 }
 template <class T>
-GYRO_HD GYRO_CONSTEXPR_MATH euler_angles<T> to_euler_in(euler_layout L, quat<T> q) noexcept {
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH euler_angles<T> to_euler_in(euler_layout L,
+                                                                         quat<T> q) noexcept {
     using W = wider_t<T>;
     const euler_result<W> r = quat_to_euler<W, !std::is_same_v<W, T>>(L, working_quat<W>(q));
     return from_layout(
         L, euler_result<T>{static_cast<T>(r.p0), static_cast<T>(r.p1), static_cast<T>(r.p2)});
 }
 template <class T>
-GYRO_HD GYRO_CONSTEXPR_MATH euler_angles<T> to_euler_in(euler_layout L, const mat3<T>& m) noexcept {
+GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH euler_angles<T>
+to_euler_in(euler_layout L, const mat3<T>& m) noexcept {
     GYRO_ASSERT(!(determinant(m) <= T(0)),
                 "to_euler(m) needs a rotation matrix (det m > 0); repair with nearest_rotation()");
     using W = wider_t<T>;
@@ -512,13 +520,67 @@ GYRO_HD GYRO_CONSTEXPR_MATH euler_angles<T> to_euler_in(euler_layout L, const ma
 
 } // namespace detail
 
+// The run-time-convention functions switch over the 24 compile-time ones, so that both give the
+// same bits even where the compiler contracts multiply-adds differently for a layout it knows
+// (each case is the compile-time function itself). The list of cases, one line per convention:
+#define GYRO_DETAIL_EULER_SWITCH(call)                                                             \
+    case euler_convention::intrinsic_xyz:                                                          \
+        return call(euler_convention::intrinsic_xyz);                                              \
+    case euler_convention::intrinsic_xzy:                                                          \
+        return call(euler_convention::intrinsic_xzy);                                              \
+    case euler_convention::intrinsic_yxz:                                                          \
+        return call(euler_convention::intrinsic_yxz);                                              \
+    case euler_convention::intrinsic_yzx:                                                          \
+        return call(euler_convention::intrinsic_yzx);                                              \
+    case euler_convention::intrinsic_zxy:                                                          \
+        return call(euler_convention::intrinsic_zxy);                                              \
+    case euler_convention::intrinsic_zyx:                                                          \
+        return call(euler_convention::intrinsic_zyx);                                              \
+    case euler_convention::intrinsic_xyx:                                                          \
+        return call(euler_convention::intrinsic_xyx);                                              \
+    case euler_convention::intrinsic_xzx:                                                          \
+        return call(euler_convention::intrinsic_xzx);                                              \
+    case euler_convention::intrinsic_yxy:                                                          \
+        return call(euler_convention::intrinsic_yxy);                                              \
+    case euler_convention::intrinsic_yzy:                                                          \
+        return call(euler_convention::intrinsic_yzy);                                              \
+    case euler_convention::intrinsic_zxz:                                                          \
+        return call(euler_convention::intrinsic_zxz);                                              \
+    case euler_convention::intrinsic_zyz:                                                          \
+        return call(euler_convention::intrinsic_zyz);                                              \
+    case euler_convention::extrinsic_xyz:                                                          \
+        return call(euler_convention::extrinsic_xyz);                                              \
+    case euler_convention::extrinsic_xzy:                                                          \
+        return call(euler_convention::extrinsic_xzy);                                              \
+    case euler_convention::extrinsic_yxz:                                                          \
+        return call(euler_convention::extrinsic_yxz);                                              \
+    case euler_convention::extrinsic_yzx:                                                          \
+        return call(euler_convention::extrinsic_yzx);                                              \
+    case euler_convention::extrinsic_zxy:                                                          \
+        return call(euler_convention::extrinsic_zxy);                                              \
+    case euler_convention::extrinsic_zyx:                                                          \
+        return call(euler_convention::extrinsic_zyx);                                              \
+    case euler_convention::extrinsic_xyx:                                                          \
+        return call(euler_convention::extrinsic_xyx);                                              \
+    case euler_convention::extrinsic_xzx:                                                          \
+        return call(euler_convention::extrinsic_xzx);                                              \
+    case euler_convention::extrinsic_yxy:                                                          \
+        return call(euler_convention::extrinsic_yxy);                                              \
+    case euler_convention::extrinsic_yzy:                                                          \
+        return call(euler_convention::extrinsic_yzy);                                              \
+    case euler_convention::extrinsic_zxz:                                                          \
+        return call(euler_convention::extrinsic_zxz);                                              \
+    case euler_convention::extrinsic_zyz:                                                          \
+        return call(euler_convention::extrinsic_zyz);
+
 // ---- Euler angles → quaternion, matrix ------------------------------------------------------------
 /// The canonical unit quaternion (w ≥ 0) of the Euler angles e in convention C: the product of the
 /// three elementary half-angle quaternions in closed form. Within 3ε (float) / 4ε (double) rotation
 /// distance (the `to_quat` target, tested in all 24 conventions); exactly the identity for
 /// (0, 0, 0). Any finite angles (2π, 1e8 rad wrap round); NaN in, NaN out.
 template <euler_convention C, class T>
-[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH quat<T> to_quat(euler_angles<T> e) noexcept {
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<T>
+to_quat(euler_angles<T> e) noexcept {
     constexpr detail::euler_layout L = detail::layout_of(C);
     return detail::to_quat_in(L, e);
 }
@@ -526,7 +588,10 @@ template <euler_convention C, class T>
 template <class T>
 [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH quat<T> to_quat(euler_angles<T> e,
                                                           euler_convention c) noexcept {
-    return detail::to_quat_in(detail::layout_of(c), e);
+#define GYRO_DETAIL_CALL(C) to_quat<C>(e)
+    switch (c) { GYRO_DETAIL_EULER_SWITCH(GYRO_DETAIL_CALL) }
+#undef GYRO_DETAIL_CALL
+    return detail::to_quat_in(detail::layout_of(c), e); // not one of the 24 values
 }
 
 /// The rotation matrix of the Euler angles e in convention C (R·v rotates v), in closed form from
@@ -534,7 +599,8 @@ template <class T>
 /// the exact matrix (tested in all 24 conventions); exactly the identity for (0, 0, 0). NaN in, NaN
 /// out.
 template <euler_convention C, class T>
-[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH mat3<T> to_matrix(euler_angles<T> e) noexcept {
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH mat3<T>
+to_matrix(euler_angles<T> e) noexcept {
     constexpr detail::euler_layout L = detail::layout_of(C);
     return detail::to_matrix_in(L, e);
 }
@@ -542,7 +608,10 @@ template <euler_convention C, class T>
 template <class T>
 [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH mat3<T> to_matrix(euler_angles<T> e,
                                                             euler_convention c) noexcept {
-    return detail::to_matrix_in(detail::layout_of(c), e);
+#define GYRO_DETAIL_CALL(C) to_matrix<C>(e)
+    switch (c) { GYRO_DETAIL_EULER_SWITCH(GYRO_DETAIL_CALL) }
+#undef GYRO_DETAIL_CALL
+    return detail::to_matrix_in(detail::layout_of(c), e); // not one of the 24 values
 }
 
 // ---- quaternion, matrix → Euler angles ----------------------------------------------------------
@@ -556,7 +625,8 @@ template <class T>
 /// Precondition: q ≠ 0. The formulas are scale-invariant: a non-unit q of moderate norm gives the
 /// angles of q/‖q‖. The zero quaternion gives NaN angles; NaN in, NaN out.
 template <euler_convention C, class T>
-[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH euler_angles<T> to_euler(quat<T> q) noexcept {
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH euler_angles<T>
+to_euler(quat<T> q) noexcept {
     constexpr detail::euler_layout L = detail::layout_of(C);
     return detail::to_euler_in(L, q);
 }
@@ -564,7 +634,10 @@ template <euler_convention C, class T>
 template <class T>
 [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH euler_angles<T> to_euler(quat<T> q,
                                                                    euler_convention c) noexcept {
-    return detail::to_euler_in(detail::layout_of(c), q);
+#define GYRO_DETAIL_CALL(C) to_euler<C>(q)
+    switch (c) { GYRO_DETAIL_EULER_SWITCH(GYRO_DETAIL_CALL) }
+#undef GYRO_DETAIL_CALL
+    return detail::to_euler_in(detail::layout_of(c), q); // not one of the 24 values
 }
 
 /// The Euler angles of the rotation matrix m in convention C, read off its entries: the first angle
@@ -576,7 +649,8 @@ template <class T>
 /// Precondition: m is a rotation matrix (use nearest_rotation() first for drifted ones); det m ≤ 0
 /// (zero, singular, a reflection) fails GYRO_ASSERT in debug builds.
 template <euler_convention C, class T>
-[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH euler_angles<T> to_euler(const mat3<T>& m) noexcept {
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH euler_angles<T>
+to_euler(const mat3<T>& m) noexcept {
     constexpr detail::euler_layout L = detail::layout_of(C);
     return detail::to_euler_in(L, m);
 }
@@ -584,7 +658,10 @@ template <euler_convention C, class T>
 template <class T>
 [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH euler_angles<T> to_euler(const mat3<T>& m,
                                                                    euler_convention c) noexcept {
-    return detail::to_euler_in(detail::layout_of(c), m);
+#define GYRO_DETAIL_CALL(C) to_euler<C>(m)
+    switch (c) { GYRO_DETAIL_EULER_SWITCH(GYRO_DETAIL_CALL) }
+#undef GYRO_DETAIL_CALL
+    return detail::to_euler_in(detail::layout_of(c), m); // not one of the 24 values
 }
 
 // ---- how close to gimbal lock ---------------------------------------------------------------------
@@ -787,3 +864,5 @@ nearest_euler(const mat3<T>& m, euler_angles<T> previous, euler_convention c) no
 }
 
 } // namespace gyro
+
+#undef GYRO_DETAIL_EULER_SWITCH

@@ -176,7 +176,8 @@ template <class T> [[nodiscard]] GYRO_HD constexpr T norm_squared(quat<T> q) noe
 }
 /// ‖q‖, the Euclidean length, without overflow or underflow. NaN if a component is NaN, else +∞
 /// if one is infinite.
-template <class T> [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH T norm(quat<T> q) noexcept {
+template <class T>
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH T norm(quat<T> q) noexcept {
     const T s = dot(q, q);
     return detail::is_safe_square_sum(s) ? detail::sqrt(s)
                                          : detail::scaled_norm(q.w, q.x, q.y, q.z);
@@ -561,7 +562,8 @@ template <class T> [[nodiscard]] GYRO_HD constexpr vec3<T> rotate(quat<T> q, vec
 /// (zero, singular, a reflection) has no rotation at all: GYRO_ASSERT rejects it in debug builds;
 /// without assertions its Shepperd estimate is returned (the identity for the zero matrix).
 template <class T>
-[[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH quat<T> to_quat(const mat3<T>& rm) noexcept {
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<T>
+to_quat(const mat3<T>& rm) noexcept {
     GYRO_ASSERT(!(determinant(rm) <= T(0)),
                 "to_quat(m) needs a rotation matrix (det m > 0); repair with nearest_rotation()");
     // Evaluated in detail::wider_t (double for float; exact widening) and rounded once: evaluated

@@ -113,7 +113,8 @@ template <class T> [[nodiscard]] GYRO_HD constexpr T length_squared(vec2<T> a) n
     return dot(a, a);
 }
 /// ‖a‖ without overflow or underflow (huge or denormal components give the right length).
-template <class T> [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH T length(vec2<T> a) noexcept {
+template <class T>
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH T length(vec2<T> a) noexcept {
     const T s = dot(a, a);
     return detail::is_safe_square_sum(s) ? detail::sqrt(s) : detail::scaled_norm(a.x, a.y);
 }
@@ -193,7 +194,8 @@ template <class T> [[nodiscard]] GYRO_HD constexpr T length_squared(vec3<T> a) n
 }
 /// ‖a‖ without overflow or underflow (huge or denormal components give the right length, to
 /// about 1 ulp). NaN if a component is NaN, else +∞ if one is infinite.
-template <class T> [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH T length(vec3<T> a) noexcept {
+template <class T>
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH T length(vec3<T> a) noexcept {
     const T s = dot(a, a);
     return detail::is_safe_square_sum(s) ? detail::sqrt(s) : detail::scaled_norm(a.x, a.y, a.z);
 }
