@@ -463,16 +463,22 @@ GYRO_HD constexpr euler_result<T> to_layout(euler_layout L, euler_angles<T> e) n
 // precision, convert, round once to T. Always inlined, so that a layout known at compile time
 // folds away (g++ -O2 left these out of line, taking the layout at run time); the run-time
 // conventions below call them from one out-of-line function each.
-// Euler → quaternion, every scalar in its own precision (float too, like GLM): the cosines and
-// sines of the half angles (each within half an ulp; halving is exact), then the products of
-// three and the sums: within the 3ε (float) / 4ε (double) to_quat target, float with the same
-// margin as double, at the cost of the trig calls alone (no conversions to and from double).
+// Euler → quaternion for float: the cosines and sines in float (each within half an ulp of the
+// float half angle, which is exact), every product and sum in double, one rounding at the end —
+// as accurate as the whole evaluation in double, which keeps the quat → angles → quat round trip
+// a margin below its 4ε target (in float the products' roundings use most of it), at float's
+// cost of the trig calls. Other scalars evaluate everything in their working precision.
 template <class T>
 GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<T> to_quat_in(euler_layout L,
                                                                 euler_angles<T> e) noexcept {
+    using W = wider_t<T>;
     const euler_result<T> p = to_layout(L, e);
-    // canonical() (w ≥ 0; a tiny w may have rounded to 0); + 0 turns −0 into +0.
-    const quat<T> q = canonical(euler_to_quat<T>(L, p.p0, p.p1, p.p2));
+    using S = std::conditional_t<std::is_same_v<T, float>, T, W>;
+    const quat<W> r =
+        euler_to_quat<W>(L, static_cast<S>(p.p0), static_cast<S>(p.p1), static_cast<S>(p.p2));
+    // canonical() after rounding (a tiny w could round to 0); + 0 turns −0 into +0.
+    const quat<T> q = canonical(quat<T>::from_wxyz(static_cast<T>(r.w), static_cast<T>(r.x),
+                                                   static_cast<T>(r.y), static_cast<T>(r.z)));
     return quat<T>::from_wxyz(q.w + T(0), q.x + T(0), q.y + T(0), q.z + T(0));
 }
 template <class T>
