@@ -279,8 +279,8 @@ template <class T> GYRO_HD constexpr T slerp_series(T tau, T xm1) noexcept {
 /// slerp in loops, being branch-free (timings in docs/interpolation.md). GLM has no equivalent (glm::fastMix is an
 /// unnormalized lerp).
 template <class T>
-[[nodiscard]] GYRO_HD constexpr quat<T> slerp_fast(quat<T> a, quat<T> b,
-                                                   detail::id_t<T> t) noexcept {
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE constexpr quat<T> slerp_fast(quat<T> a, quat<T> b,
+                                                                    detail::id_t<T> t) noexcept {
     GYRO_ASSERT(!(t < T(0) || t > T(1)), "slerp_fast: t must be in [0, 1]");
     // Component-wise selects of values computed unconditionally: loops if-convert and vectorize.
     const T d = dot(a, b);

@@ -162,7 +162,8 @@ template <class T>
 /// A·B: applies B first, then A (column j of the product is A times column j of B, summed as in
 /// M·v; GLM sums the four terms left to right, so the two differ by a rounding at most per entry).
 template <class T>
-[[nodiscard]] GYRO_HD constexpr mat4<T> operator*(const mat4<T>& a, const mat4<T>& b) noexcept {
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE constexpr mat4<T> operator*(const mat4<T>& a,
+                                                                   const mat4<T>& b) noexcept {
     return mat4<T>::from_columns(a * b.column(0), a * b.column(1), a * b.column(2),
                                  a * b.column(3));
 }

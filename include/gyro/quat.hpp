@@ -228,11 +228,11 @@ template <class T>
     if (detail::is_nan(r.w)) return std::nullopt;
     return r;
 }
-/// q⁻¹ = q̄/‖q‖² for any non-zero q (for unit q prefer conjugate(): same value, no division).
-/// Zero gives NaN; huge and tiny q are rescaled so the result neither overflows nor underflows.
-template <class T> [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH quat<T> inverse(quat<T> q) noexcept {
+namespace detail {
+/// inverse() outside the safe range of ‖q‖² (tiny, zero, huge, ∞, NaN): out of line.
+template <class T>
+GYRO_HD GYRO_COLD GYRO_CONSTEXPR_MATH quat<T> inverse_rescaled(quat<T> q) noexcept {
     const T s = dot(q, q);
-    if (detail::is_safe_square_sum(s)) return conjugate(q) / s;
     if (s < detail::safe_square_sum_min<T>()) {
         // Tiny (or zero): q⁻¹ = K·(Kq)⁻¹ with the exact power of two K = 1/ε², so that the norm
         // used is a normal number with all its digits.
@@ -243,6 +243,15 @@ template <class T> [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH quat<T> inverse(qua
     }
     const T n = norm(q); // huge: q⁻¹ = (q̄/n)/n, each step in range
     return (conjugate(q) / n) / n;
+}
+} // namespace detail
+/// q⁻¹ = q̄/‖q‖² for any non-zero q (for unit q prefer conjugate(): same value, no division).
+/// Zero gives NaN; huge and tiny q are rescaled so the result neither overflows nor underflows.
+template <class T>
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH quat<T> inverse(quat<T> q) noexcept {
+    const T s = dot(q, q);
+    if (GYRO_LIKELY(detail::is_safe_square_sum(s))) return conjugate(q) / s;
+    return detail::inverse_rescaled(q);
 }
 
 // ---- angle, exp, log, pow --------------------------------------------------------------------

@@ -70,7 +70,8 @@ template <class T>
 /// The composition: b first, then a — (q_a·q_b, t_a + R_a·t_b). Associative up to rounding
 /// (the tests bound |((a·b)·c) − (a·(b·c))| by a few ε of the operands' scale).
 template <class T>
-[[nodiscard]] GYRO_HD constexpr rigid<T> operator*(const rigid<T>& a, const rigid<T>& b) noexcept {
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE constexpr rigid<T> operator*(const rigid<T>& a,
+                                                                    const rigid<T>& b) noexcept {
     rigid<T> r;
     r.rotation = a.rotation * b.rotation;
     r.translation = transform_point(a, b.translation);
@@ -91,7 +92,8 @@ template <class T> [[nodiscard]] GYRO_HD constexpr rigid<T> inverse(const rigid<
 
 /// The homogeneous 4×4 matrix [R t; 0 0 0 1] (column-major; R = to_matrix(rotation), entries
 /// within 2ε; the translation column and the bottom row (0, 0, 0, 1) exact).
-template <class T> [[nodiscard]] GYRO_HD constexpr mat4<T> to_matrix4(const rigid<T>& r) noexcept {
+template <class T>
+[[nodiscard]] GYRO_HD GYRO_FORCEINLINE constexpr mat4<T> to_matrix4(const rigid<T>& r) noexcept {
     const mat3<T> m = to_matrix(r.rotation);
     return mat4<T>::from_columns(vec4<T>{m.column(0), T(0)}, vec4<T>{m.column(1), T(0)},
                                  vec4<T>{m.column(2), T(0)}, vec4<T>{r.translation, T(1)});
