@@ -20,7 +20,8 @@
 // bounds). x86 with GCC or clang only (double on SSE2: SSE2 intrinsics, a quaternion in two
 // registers); elsewhere (MSVC, NEON, long double) the scalar loops.
 //
-// Includes: ../interpolate.hpp, batch_scalar.hpp, <cstddef>, <cstdint>, <cstring>, <utility>.
+// Includes: ../interpolate.hpp, batch_scalar.hpp, <cstddef>, <cstdint>, <cstring>, <utility>, and
+// on the SIMD path x86_vec.hpp (the few AVX2 / AVX-512 operations, and <emmintrin.h>).
 #pragma once
 
 #include "../interpolate.hpp"
@@ -91,6 +92,8 @@ inline void slerp_scalar(const quat<T>* a, const quat<T>* b, const T* t, quat<T>
 #endif
 
 #if defined(GYRO_DETAIL_BATCH_VEXT)
+#include "x86_vec.hpp"
+
 namespace gyro::detail::vext {
 inline namespace GYRO_BATCH_ISA_NS { // see batch_isa.hpp
 
@@ -133,14 +136,14 @@ template <class T> inline constexpr bool sse2_double_v = false;
 // (the masked forms with x as the source: the plain ones start from an "undefined" register,
 // which GCC's uninitialized-use warning reports)
 GYRO_FORCEINLINE aos<float>::v sqrt_lanes(aos<float>::v x) noexcept {
-    return _mm512_mask_sqrt_ps(x, __mmask16(0xFFFF), x);
+    return x86v::mask_sqrt(x, x86v::mask16(0xFFFF), x);
 }
 GYRO_FORCEINLINE aos<double>::v sqrt_lanes(aos<double>::v x) noexcept {
-    return _mm512_mask_sqrt_pd(x, __mmask8(0xFF), x);
+    return x86v::mask_sqrt(x, x86v::mask8(0xFF), x);
 }
 #elif GYRO_BATCH_X86_LEVEL >= 2
-GYRO_FORCEINLINE aos<float>::v sqrt_lanes(aos<float>::v x) noexcept { return _mm256_sqrt_ps(x); }
-GYRO_FORCEINLINE aos<double>::v sqrt_lanes(aos<double>::v x) noexcept { return _mm256_sqrt_pd(x); }
+GYRO_FORCEINLINE aos<float>::v sqrt_lanes(aos<float>::v x) noexcept { return x86v::sqrt(x); }
+GYRO_FORCEINLINE aos<double>::v sqrt_lanes(aos<double>::v x) noexcept { return x86v::sqrt(x); }
 #else
 GYRO_FORCEINLINE aos<float>::v sqrt_lanes(aos<float>::v x) noexcept { return _mm_sqrt_ps(x); }
 #endif
@@ -148,13 +151,13 @@ GYRO_FORCEINLINE aos<float>::v sqrt_lanes(aos<float>::v x) noexcept { return _mm
 // Every lane of a comparison mask set: the sign bits of its 32-bit halves, read at once.
 template <class M> GYRO_FORCEINLINE bool all_set(M mask) noexcept {
 #if GYRO_BATCH_X86_LEVEL >= 3
-    __m512i r;
+    x86v::i32x16 r{};
     std::memcpy(&r, &mask, sizeof r);
-    return _mm512_test_epi32_mask(r, r) == __mmask16(0xFFFF);
+    return x86v::test_mask(r, r) == x86v::mask16(0xFFFF);
 #elif GYRO_BATCH_X86_LEVEL >= 2
-    __m256 r;
+    x86v::f32x8 r{};
     std::memcpy(&r, &mask, sizeof r);
-    return _mm256_movemask_ps(r) == 0xFF;
+    return x86v::movemask(r) == 0xFF;
 #else
     __m128 r;
     std::memcpy(&r, &mask, sizeof r);
@@ -200,20 +203,21 @@ template <class T> GYRO_FORCEINLINE typename aos<T>::v spread_t(const T* t) noex
     } else {
 #if GYRO_BATCH_X86_LEVEL >= 3
         if constexpr (std::is_same_v<T, float>) {
-            const __m512i idx = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
-            const __m512 low = _mm512_zextps128_ps512(_mm_loadu_ps(t));
-            return _mm512_mask_permutexvar_ps(low, __mmask16(0xFFFF), idx, low);
+            const x86v::i32x16 idx =
+                x86v::setr_i32x16(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+            const x86v::f32x16 low = x86v::zext128(_mm_loadu_ps(t));
+            return x86v::mask_permutexvar(low, x86v::mask16(0xFFFF), idx, low);
         } else {
-            const __m512i idx = _mm512_setr_epi64(0, 0, 0, 0, 1, 1, 1, 1);
-            const __m512d low = _mm512_zextpd128_pd512(_mm_loadu_pd(t));
-            return _mm512_mask_permutexvar_pd(low, __mmask8(0xFF), idx, low);
+            const x86v::i64x8 idx = x86v::setr_i64x8(0, 0, 0, 0, 1, 1, 1, 1);
+            const x86v::f64x8 low = x86v::zext128(_mm_loadu_pd(t));
+            return x86v::mask_permutexvar(low, x86v::mask8(0xFF), idx, low);
         }
 #elif GYRO_BATCH_X86_LEVEL >= 2
         static_assert(std::is_same_v<T, float>, "two quaternions per register: float");
         double pair; // the two floats t[0], t[1], moved as one 8-byte value
         std::memcpy(&pair, t, sizeof pair);
-        const __m256 lo = _mm256_castps128_ps256(_mm_castpd_ps(_mm_set_sd(pair)));
-        return _mm256_permutevar8x32_ps(lo, _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1));
+        const x86v::f32x8 lo = x86v::widen128(_mm_castpd_ps(_mm_set_sd(pair)));
+        return x86v::permutevar(lo, x86v::setr_i32x8(0, 0, 0, 0, 1, 1, 1, 1));
 #else
         return typename aos<T>::v{};
 #endif
@@ -473,9 +477,9 @@ GYRO_FORCEINLINE dv splat(double x) noexcept {
 }
 GYRO_FORCEINLINE dv sqrt_d(dv x) noexcept {
 #if GYRO_BATCH_X86_LEVEL >= 3
-    return _mm512_mask_sqrt_pd(x, __mmask8(0xFF), x);
+    return x86v::mask_sqrt(x, x86v::mask8(0xFF), x);
 #elif GYRO_BATCH_X86_LEVEL >= 2
-    return _mm256_sqrt_pd(x);
+    return x86v::sqrt(x);
 #else
     return _mm_sqrt_pd(x);
 #endif

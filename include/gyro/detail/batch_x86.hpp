@@ -19,8 +19,10 @@
 // header's multiply is the scalar loop, for double on SSE2. Tails: masked (AVX-512) or scalar.
 // The benchmarks behind each choice: docs/performance.md.
 //
-// Includes: batch_scalar.hpp, <cstddef>, <cstdint>, <utility>, and <immintrin.h> (AVX2, AVX-512)
-// or <emmintrin.h> (SSE2).
+// The AVX2 and AVX-512 operations come from x86_vec.hpp (no <immintrin.h> under GCC and clang).
+//
+// Includes: batch_scalar.hpp, x86_vec.hpp (and through it <emmintrin.h>), <cstddef>, <cstdint>,
+// <utility>.
 #pragma once
 
 #include "batch_scalar.hpp"
@@ -42,11 +44,7 @@
 
 #if defined(GYRO_BATCH_X86_LEVEL)
 #define GYRO_BATCH_HAVE_SIMD 1
-#if GYRO_BATCH_X86_LEVEL >= 2
-#include <immintrin.h>
-#else
-#include <emmintrin.h>
-#endif
+#include "x86_vec.hpp"
 
 namespace gyro::detail::simd {
 inline namespace GYRO_BATCH_ISA_NS { // see batch_isa.hpp
@@ -103,53 +101,54 @@ inline void merge_by_blend(R x, R y, R z, R& r0, R& r1, R& r2) noexcept {
 #if GYRO_BATCH_X86_LEVEL >= 3
 struct avx512_f32 {
     using scalar = float;
-    using reg = __m512;
+    using reg = x86v::f32x16;
+    using mask = x86v::mask16;
     static constexpr int lanes = 16;
-    static reg load(const float* p) noexcept { return _mm512_loadu_ps(p); }
-    static void store(float* p, reg v) noexcept { _mm512_storeu_ps(p, v); }
-    static void stream(float* p, reg v) noexcept { _mm512_stream_ps(p, v); }
-    static reg set1(float s) noexcept { return _mm512_set1_ps(s); }
-    static reg mul(reg a, reg b) noexcept { return _mm512_mul_ps(a, b); }
-    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm512_fmadd_ps(a, b, c); }
-    static reg add(reg a, reg b) noexcept { return _mm512_add_ps(a, b); }
-    static reg sub(reg a, reg b) noexcept { return _mm512_sub_ps(a, b); }
+    static reg load(const float* p) noexcept { return x86v::load512(p); }
+    static void store(float* p, reg v) noexcept { x86v::store(p, v); }
+    static void stream(float* p, reg v) noexcept { x86v::stream(p, v); }
+    static reg set1(float s) noexcept { return x86v::set1_16f(s); }
+    static reg mul(reg a, reg b) noexcept { return x86v::mul(a, b); }
+    static reg fmadd(reg a, reg b, reg c) noexcept { return x86v::fmadd(a, b, c); }
+    static reg add(reg a, reg b) noexcept { return x86v::add(a, b); }
+    static reg sub(reg a, reg b) noexcept { return x86v::sub(a, b); }
     template <int Imm> static reg lanes128(reg a, reg b) noexcept {
-        return _mm512_mask_shuffle_f32x4(a, __mmask16(0xFFFF), a, b, Imm); // masked: see permute
+        return x86v::mask_shuffle128<Imm>(a, mask(0xFFFF), a, b); // masked: see permute
     }
-    static __mmask16 first(std::size_t count) noexcept {
-        return count >= 16 ? __mmask16(0xFFFF) : static_cast<__mmask16>((1u << count) - 1u);
+    static mask first(std::size_t count) noexcept {
+        return count >= 16 ? mask(0xFFFF) : static_cast<mask>((1u << count) - 1u);
     }
     static reg load(const float* p, std::size_t count) noexcept {
-        return _mm512_maskz_loadu_ps(first(count), p);
+        return x86v::load512(p, first(count));
     }
     static void store(float* p, reg v, std::size_t count) noexcept {
-        _mm512_mask_storeu_ps(p, first(count), v);
+        x86v::store(p, first(count), v);
     }
     template <unsigned M> static reg blend(reg a, reg b) noexcept {
-        return _mm512_mask_blend_ps(static_cast<__mmask16>(M), a, b);
+        return x86v::mask_blend(static_cast<mask>(M), a, b);
     }
     template <int C, bool Scatter, int... I>
-    static __m512i index(std::integer_sequence<int, I...>) noexcept {
+    static x86v::i32x16 index(std::integer_sequence<int, I...>) noexcept {
         const int v[16] = {(Scatter ? scatter_lane(16, C, I) : gather_lane(16, C, I))...};
-        return _mm512_loadu_si512(v);
+        return x86v::load512(v);
     }
     template <int C, bool Scatter> static reg permute(reg a) noexcept {
-        // The masked form with an explicit source: GCC warns (-Wmaybe-uninitialized) about the
-        // undefined source of the plain _mm512_permutexvar_ps. Same instruction.
-        return _mm512_mask_permutexvar_ps(
-            a, __mmask16(0xFFFF), index<C, Scatter>(std::make_integer_sequence<int, 16>{}), a);
+        // The masked form with an explicit source, as with the intrinsics (GCC warns,
+        // -Wmaybe-uninitialized, about the undefined source of plain _mm512_permutexvar_ps).
+        return x86v::mask_permutexvar(a, mask(0xFFFF),
+                                      index<C, Scatter>(std::make_integer_sequence<int, 16>{}), a);
     }
     template <class Idx, int... I>
-    static __m512i index_of(std::integer_sequence<int, I...>) noexcept {
+    static x86v::i32x16 index_of(std::integer_sequence<int, I...>) noexcept {
         constexpr int v[16] = {Idx::at(I)...};
-        return _mm512_loadu_si512(v);
+        return x86v::load512(v);
     }
     template <class Idx> static reg permute2(reg a, reg b) noexcept {
-        return _mm512_permutex2var_ps(a, index_of<Idx>(std::make_integer_sequence<int, 16>{}), b);
+        return x86v::permutex2var(a, index_of<Idx>(std::make_integer_sequence<int, 16>{}), b);
     }
     template <unsigned M, class Idx> static reg permute_masked(reg t, reg c) noexcept {
-        return _mm512_mask_permutexvar_ps(t, static_cast<__mmask16>(M),
-                                          index_of<Idx>(std::make_integer_sequence<int, 16>{}), c);
+        return x86v::mask_permutexvar(t, static_cast<mask>(M),
+                                      index_of<Idx>(std::make_integer_sequence<int, 16>{}), c);
     }
     static void split(reg a, reg b, reg c, reg& x, reg& y, reg& z) noexcept {
         split_by_blend<avx512_f32>(a, b, c, x, y, z);
@@ -161,51 +160,52 @@ struct avx512_f32 {
 
 struct avx512_f64 {
     using scalar = double;
-    using reg = __m512d;
+    using reg = x86v::f64x8;
+    using mask = x86v::mask8;
     static constexpr int lanes = 8;
-    static reg load(const double* p) noexcept { return _mm512_loadu_pd(p); }
-    static void store(double* p, reg v) noexcept { _mm512_storeu_pd(p, v); }
-    static void stream(double* p, reg v) noexcept { _mm512_stream_pd(p, v); }
-    static reg set1(double s) noexcept { return _mm512_set1_pd(s); }
-    static reg mul(reg a, reg b) noexcept { return _mm512_mul_pd(a, b); }
-    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm512_fmadd_pd(a, b, c); }
-    static reg add(reg a, reg b) noexcept { return _mm512_add_pd(a, b); }
-    static reg sub(reg a, reg b) noexcept { return _mm512_sub_pd(a, b); }
+    static reg load(const double* p) noexcept { return x86v::load512(p); }
+    static void store(double* p, reg v) noexcept { x86v::store(p, v); }
+    static void stream(double* p, reg v) noexcept { x86v::stream(p, v); }
+    static reg set1(double s) noexcept { return x86v::set1_8d(s); }
+    static reg mul(reg a, reg b) noexcept { return x86v::mul(a, b); }
+    static reg fmadd(reg a, reg b, reg c) noexcept { return x86v::fmadd(a, b, c); }
+    static reg add(reg a, reg b) noexcept { return x86v::add(a, b); }
+    static reg sub(reg a, reg b) noexcept { return x86v::sub(a, b); }
     template <int Imm> static reg lanes128(reg a, reg b) noexcept {
-        return _mm512_mask_shuffle_f64x2(a, __mmask8(0xFF), a, b, Imm); // masked: see permute
+        return x86v::mask_shuffle128<Imm>(a, mask(0xFF), a, b); // masked: see permute
     }
-    static __mmask8 first(std::size_t count) noexcept {
-        return count >= 8 ? __mmask8(0xFF) : static_cast<__mmask8>((1u << count) - 1u);
+    static mask first(std::size_t count) noexcept {
+        return count >= 8 ? mask(0xFF) : static_cast<mask>((1u << count) - 1u);
     }
     static reg load(const double* p, std::size_t count) noexcept {
-        return _mm512_maskz_loadu_pd(first(count), p);
+        return x86v::load512(p, first(count));
     }
     static void store(double* p, reg v, std::size_t count) noexcept {
-        _mm512_mask_storeu_pd(p, first(count), v);
+        x86v::store(p, first(count), v);
     }
     template <unsigned M> static reg blend(reg a, reg b) noexcept {
-        return _mm512_mask_blend_pd(static_cast<__mmask8>(M), a, b);
+        return x86v::mask_blend(static_cast<mask>(M), a, b);
     }
     template <int C, bool Scatter, int... I>
-    static __m512i index(std::integer_sequence<int, I...>) noexcept {
+    static x86v::i64x8 index(std::integer_sequence<int, I...>) noexcept {
         const long long v[8] = {(Scatter ? scatter_lane(8, C, I) : gather_lane(8, C, I))...};
-        return _mm512_loadu_si512(v);
+        return x86v::load512(v);
     }
     template <int C, bool Scatter> static reg permute(reg a) noexcept {
-        return _mm512_mask_permutexvar_pd(
-            a, __mmask8(0xFF), index<C, Scatter>(std::make_integer_sequence<int, 8>{}), a);
+        return x86v::mask_permutexvar(a, mask(0xFF),
+                                      index<C, Scatter>(std::make_integer_sequence<int, 8>{}), a);
     }
     template <class Idx, int... I>
-    static __m512i index_of(std::integer_sequence<int, I...>) noexcept {
+    static x86v::i64x8 index_of(std::integer_sequence<int, I...>) noexcept {
         constexpr long long v[8] = {Idx::at(I)...};
-        return _mm512_loadu_si512(v);
+        return x86v::load512(v);
     }
     template <class Idx> static reg permute2(reg a, reg b) noexcept {
-        return _mm512_permutex2var_pd(a, index_of<Idx>(std::make_integer_sequence<int, 8>{}), b);
+        return x86v::permutex2var(a, index_of<Idx>(std::make_integer_sequence<int, 8>{}), b);
     }
     template <unsigned M, class Idx> static reg permute_masked(reg t, reg c) noexcept {
-        return _mm512_mask_permutexvar_pd(t, static_cast<__mmask8>(M),
-                                          index_of<Idx>(std::make_integer_sequence<int, 8>{}), c);
+        return x86v::mask_permutexvar(t, static_cast<mask>(M),
+                                      index_of<Idx>(std::make_integer_sequence<int, 8>{}), c);
     }
     static void split(reg a, reg b, reg c, reg& x, reg& y, reg& z) noexcept {
         split_by_blend<avx512_f64>(a, b, c, x, y, z);
@@ -219,28 +219,28 @@ struct avx512_f64 {
 #if GYRO_BATCH_X86_LEVEL >= 2
 struct avx2_f32 {
     using scalar = float;
-    using reg = __m256;
+    using reg = x86v::f32x8;
     static constexpr int lanes = 8;
-    static reg load(const float* p) noexcept { return _mm256_loadu_ps(p); }
-    static void store(float* p, reg v) noexcept { _mm256_storeu_ps(p, v); }
-    static void stream(float* p, reg v) noexcept { _mm256_stream_ps(p, v); }
-    static reg set1(float s) noexcept { return _mm256_set1_ps(s); }
-    static reg mul(reg a, reg b) noexcept { return _mm256_mul_ps(a, b); }
+    static reg load(const float* p) noexcept { return x86v::load256(p); }
+    static void store(float* p, reg v) noexcept { x86v::store(p, v); }
+    static void stream(float* p, reg v) noexcept { x86v::stream(p, v); }
+    static reg set1(float s) noexcept { return x86v::set1_8f(s); }
+    static reg mul(reg a, reg b) noexcept { return x86v::mul(a, b); }
 #if defined(__FMA__)
-    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm256_fmadd_ps(a, b, c); }
+    static reg fmadd(reg a, reg b, reg c) noexcept { return x86v::fmadd(a, b, c); }
 #else
-    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm256_add_ps(_mm256_mul_ps(a, b), c); }
+    static reg fmadd(reg a, reg b, reg c) noexcept { return x86v::add(x86v::mul(a, b), c); }
 #endif
     template <unsigned M> static reg blend(reg a, reg b) noexcept {
-        return _mm256_blend_ps(a, b, static_cast<int>(M));
+        return x86v::blend<static_cast<int>(M)>(a, b);
     }
     template <int C, bool Scatter, int... I>
-    static __m256i index(std::integer_sequence<int, I...>) noexcept {
+    static x86v::i32x8 index(std::integer_sequence<int, I...>) noexcept {
         const int v[8] = {(Scatter ? scatter_lane(8, C, I) : gather_lane(8, C, I))...};
-        return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v));
+        return x86v::load256(v);
     }
     template <int C, bool Scatter> static reg permute(reg a) noexcept {
-        return _mm256_permutevar8x32_ps(a, index<C, Scatter>(std::make_integer_sequence<int, 8>{}));
+        return x86v::permutevar(a, index<C, Scatter>(std::make_integer_sequence<int, 8>{}));
     }
     static void split(reg a, reg b, reg c, reg& x, reg& y, reg& z) noexcept {
         split_by_blend<avx2_f32>(a, b, c, x, y, z);
@@ -252,20 +252,20 @@ struct avx2_f32 {
 
 struct avx2_f64 {
     using scalar = double;
-    using reg = __m256d;
+    using reg = x86v::f64x4;
     static constexpr int lanes = 4;
-    static reg load(const double* p) noexcept { return _mm256_loadu_pd(p); }
-    static void store(double* p, reg v) noexcept { _mm256_storeu_pd(p, v); }
-    static void stream(double* p, reg v) noexcept { _mm256_stream_pd(p, v); }
-    static reg set1(double s) noexcept { return _mm256_set1_pd(s); }
-    static reg mul(reg a, reg b) noexcept { return _mm256_mul_pd(a, b); }
+    static reg load(const double* p) noexcept { return x86v::load256(p); }
+    static void store(double* p, reg v) noexcept { x86v::store(p, v); }
+    static void stream(double* p, reg v) noexcept { x86v::stream(p, v); }
+    static reg set1(double s) noexcept { return x86v::set1_4d(s); }
+    static reg mul(reg a, reg b) noexcept { return x86v::mul(a, b); }
 #if defined(__FMA__)
-    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm256_fmadd_pd(a, b, c); }
+    static reg fmadd(reg a, reg b, reg c) noexcept { return x86v::fmadd(a, b, c); }
 #else
-    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm256_add_pd(_mm256_mul_pd(a, b), c); }
+    static reg fmadd(reg a, reg b, reg c) noexcept { return x86v::add(x86v::mul(a, b), c); }
 #endif
     template <unsigned M> static reg blend(reg a, reg b) noexcept {
-        return _mm256_blend_pd(a, b, static_cast<int>(M));
+        return x86v::blend<static_cast<int>(M)>(a, b);
     }
     template <int C, bool Scatter> static constexpr int imm() noexcept {
         int r = 0;
@@ -274,8 +274,7 @@ struct avx2_f64 {
         return r;
     }
     template <int C, bool Scatter> static reg permute(reg a) noexcept {
-        constexpr int k = imm<C, Scatter>(); // (at -O0 the intrinsic is a macro: no commas inside)
-        return _mm256_permute4x64_pd(a, k);
+        return x86v::permute4x64<imm<C, Scatter>()>(a);
     }
     static void split(reg a, reg b, reg c, reg& x, reg& y, reg& z) noexcept {
         split_by_blend<avx2_f64>(a, b, c, x, y, z);
@@ -515,38 +514,39 @@ template <class K> struct direct3 {
 /// n ≤ 2048 only (docs/performance.md).
 struct aos5_f32 {
     static constexpr std::size_t max_n = 2048;
-    __m512 d, u, w;
-    __m512i next, prev;
+    x86v::f32x16 d{}, u{}, w{};
+    x86v::i32x16 next{}, prev{};
     explicit aos5_f32(const mat3<float>& a) noexcept {
+        using x86v::setr_i32x16;
         // Lanes repeat with period 3: build one period by permuting the 9 entries in a register.
-        const __m512 e = _mm512_maskz_loadu_ps(__mmask16(0x1FF), a.e);
+        const x86v::f32x16 e = x86v::load512(a.e, x86v::mask16(0x1FF));
         // e[col * 3 + row]: D = M(c, c), U = M(c, c + 1), W = M(c, c + 2); lane 15 reads e[9] = 0.
-        const __mmask16 all = 0xFFFF; // masked forms: see avx512_f32::permute
-        d = _mm512_mask_permutexvar_ps(
-            e, all, _mm512_setr_epi32(0, 4, 8, 0, 4, 8, 0, 4, 8, 0, 4, 8, 0, 4, 8, 9), e);
-        u = _mm512_mask_permutexvar_ps(
-            e, all, _mm512_setr_epi32(3, 7, 2, 3, 7, 2, 3, 7, 2, 3, 7, 2, 3, 7, 2, 9), e);
-        w = _mm512_mask_permutexvar_ps(
-            e, all, _mm512_setr_epi32(6, 1, 5, 6, 1, 5, 6, 1, 5, 6, 1, 5, 6, 1, 5, 9), e);
-        next = _mm512_setr_epi32(1, 2, 0, 4, 5, 3, 7, 8, 6, 10, 11, 9, 13, 14, 12, 15);
-        prev = _mm512_setr_epi32(2, 0, 1, 5, 3, 4, 8, 6, 7, 11, 9, 10, 14, 12, 13, 15);
+        const x86v::mask16 all = 0xFFFF; // masked forms: see avx512_f32::permute
+        d = x86v::mask_permutexvar(e, all,
+                                   setr_i32x16(0, 4, 8, 0, 4, 8, 0, 4, 8, 0, 4, 8, 0, 4, 8, 9), e);
+        u = x86v::mask_permutexvar(e, all,
+                                   setr_i32x16(3, 7, 2, 3, 7, 2, 3, 7, 2, 3, 7, 2, 3, 7, 2, 9), e);
+        w = x86v::mask_permutexvar(e, all,
+                                   setr_i32x16(6, 1, 5, 6, 1, 5, 6, 1, 5, 6, 1, 5, 6, 1, 5, 9), e);
+        next = setr_i32x16(1, 2, 0, 4, 5, 3, 7, 8, 6, 10, 11, 9, 13, 14, 12, 15);
+        prev = setr_i32x16(2, 0, 1, 5, 3, 4, 8, 6, 7, 11, 9, 10, 14, 12, 13, 15);
     }
-    __m512 apply(__m512 v) const noexcept {
-        const __mmask16 all = 0xFFFF; // masked forms: see avx512_f32::permute
-        return _mm512_fmadd_ps(
-            w, _mm512_mask_permutexvar_ps(v, all, prev, v),
-            _mm512_fmadd_ps(u, _mm512_mask_permutexvar_ps(v, all, next, v), _mm512_mul_ps(d, v)));
+    x86v::f32x16 apply(x86v::f32x16 v) const noexcept {
+        const x86v::mask16 all = 0xFFFF; // masked forms: see avx512_f32::permute
+        return x86v::fmadd(
+            w, x86v::mask_permutexvar(v, all, prev, v),
+            x86v::fmadd(u, x86v::mask_permutexvar(v, all, next, v), x86v::mul(d, v)));
     }
     /// Rotates n vectors. Each block is read before it is written, and nothing outside the n
     /// vectors is read or written, so in == out works.
     void run(const float* in, float* out, std::size_t n) const noexcept {
-        constexpr __mmask16 k15 = 0x7FFF;
+        constexpr x86v::mask16 k15 = 0x7FFF;
         std::size_t i = 0;
         for (; i + 5 <= n; i += 5, in += 15, out += 15)
-            _mm512_mask_storeu_ps(out, k15, apply(_mm512_maskz_loadu_ps(k15, in)));
+            x86v::store(out, k15, apply(x86v::load512(in, k15)));
         if (i < n) {
-            const __mmask16 k = static_cast<__mmask16>((1u << (3 * (n - i))) - 1u);
-            _mm512_mask_storeu_ps(out, k, apply(_mm512_maskz_loadu_ps(k, in)));
+            const auto k = static_cast<x86v::mask16>((1u << (3 * (n - i))) - 1u);
+            x86v::store(out, k, apply(x86v::load512(in, k)));
         }
     }
 };

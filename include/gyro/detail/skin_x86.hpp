@@ -27,7 +27,7 @@
 // vertex, so nothing beyond the arrays is read or written and every vertex gets the same
 // arithmetic wherever it sits.
 //
-// Includes: batch_x86.hpp (and through it the intrinsics headers), ../dual_quat.hpp,
+// Includes: batch_x86.hpp (and through it x86_vec.hpp and <emmintrin.h>), ../dual_quat.hpp,
 // ../mat4.hpp, <cstddef>, <type_traits>.
 #pragma once
 
@@ -58,8 +58,8 @@ struct col_f32 {
     static reg mul(reg a, reg b) noexcept { return _mm_mul_ps(a, b); }
     static reg add(reg a, reg b) noexcept { return _mm_add_ps(a, b); }
 #if defined(__FMA__)
-    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm_fmadd_ps(a, b, c); }
-    static reg fmsub(reg a, reg b, reg c) noexcept { return _mm_fmsub_ps(a, b, c); }
+    static reg fmadd(reg a, reg b, reg c) noexcept { return x86v::fmadd(a, b, c); }
+    static reg fmsub(reg a, reg b, reg c) noexcept { return x86v::fmsub(a, b, c); }
 #else
     static reg fmadd(reg a, reg b, reg c) noexcept { return _mm_add_ps(_mm_mul_ps(a, b), c); }
     static reg fmsub(reg a, reg b, reg c) noexcept { return _mm_sub_ps(_mm_mul_ps(a, b), c); }
@@ -102,44 +102,43 @@ struct col_f32 {
 #if GYRO_BATCH_X86_LEVEL >= 2
 struct col_f64 {
     using scalar = double;
-    using reg = __m256d;
-    static reg load(const double* p) noexcept { return _mm256_loadu_pd(p); }
-    static reg set1(double s) noexcept { return _mm256_set1_pd(s); }
-    static reg mul(reg a, reg b) noexcept { return _mm256_mul_pd(a, b); }
-    static reg add(reg a, reg b) noexcept { return _mm256_add_pd(a, b); }
+    using reg = x86v::f64x4;
+    static reg load(const double* p) noexcept { return x86v::load256(p); }
+    static reg set1(double s) noexcept { return x86v::set1_4d(s); }
+    static reg mul(reg a, reg b) noexcept { return x86v::mul(a, b); }
+    static reg add(reg a, reg b) noexcept { return x86v::add(a, b); }
 #if defined(__FMA__)
-    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm256_fmadd_pd(a, b, c); }
-    static reg fmsub(reg a, reg b, reg c) noexcept { return _mm256_fmsub_pd(a, b, c); }
+    static reg fmadd(reg a, reg b, reg c) noexcept { return x86v::fmadd(a, b, c); }
+    static reg fmsub(reg a, reg b, reg c) noexcept { return x86v::fmsub(a, b, c); }
 #else
-    static reg fmadd(reg a, reg b, reg c) noexcept { return _mm256_add_pd(_mm256_mul_pd(a, b), c); }
-    static reg fmsub(reg a, reg b, reg c) noexcept { return _mm256_sub_pd(_mm256_mul_pd(a, b), c); }
+    static reg fmadd(reg a, reg b, reg c) noexcept { return x86v::add(x86v::mul(a, b), c); }
+    static reg fmsub(reg a, reg b, reg c) noexcept { return x86v::sub(x86v::mul(a, b), c); }
 #endif
     static reg fourths(reg a, reg b, reg c) noexcept {
-        return _mm256_permute2f128_pd(_mm256_unpackhi_pd(a, b), _mm256_unpackhi_pd(c, c), 0x31);
+        return x86v::permute2f128<0x31>(x86v::unpackhi(a, b), x86v::unpackhi(c, c));
     }
     static void transpose3(reg a, reg b, reg c, reg d, reg& x, reg& y, reg& z) noexcept {
-        const reg lab = _mm256_unpacklo_pd(a, b), lcd = _mm256_unpacklo_pd(c, d);
-        const reg hab = _mm256_unpackhi_pd(a, b), hcd = _mm256_unpackhi_pd(c, d);
-        x = _mm256_permute2f128_pd(lab, lcd, 0x20);
-        y = _mm256_permute2f128_pd(hab, hcd, 0x20);
-        z = _mm256_permute2f128_pd(lab, lcd, 0x31);
+        const reg lab = x86v::unpacklo(a, b), lcd = x86v::unpacklo(c, d);
+        const reg hab = x86v::unpackhi(a, b), hcd = x86v::unpackhi(c, d);
+        x = x86v::permute2f128<0x20>(lab, lcd);
+        y = x86v::permute2f128<0x20>(hab, hcd);
+        z = x86v::permute2f128<0x31>(lab, lcd);
     }
     static void load_soa3(const double* p, reg& x, reg& y, reg& z) noexcept {
-        avx2_f64::split(_mm256_loadu_pd(p), _mm256_loadu_pd(p + 4), _mm256_loadu_pd(p + 8), x, y,
-                        z);
+        avx2_f64::split(x86v::load256(p), x86v::load256(p + 4), x86v::load256(p + 8), x, y, z);
     }
     static void store_soa3(double* p, reg x, reg y, reg z) noexcept {
         reg a, b, c;
         avx2_f64::merge(x, y, z, a, b, c);
-        _mm256_storeu_pd(p, a);
-        _mm256_storeu_pd(p + 4, b);
-        _mm256_storeu_pd(p + 8, c);
+        x86v::store(p, a);
+        x86v::store(p + 4, b);
+        x86v::store(p + 8, c);
     }
-    static reg sqrt(reg a) noexcept { return _mm256_sqrt_pd(a); }
-    static reg div(reg a, reg b) noexcept { return _mm256_div_pd(a, b); }
+    static reg sqrt(reg a) noexcept { return x86v::sqrt(a); }
+    static reg div(reg a, reg b) noexcept { return x86v::div(a, b); }
     static void store3(double* p, reg v, bool) noexcept {
-        _mm_storeu_pd(p, _mm256_castpd256_pd128(v));
-        _mm_store_sd(p + 2, _mm256_extractf128_pd(v, 1));
+        _mm_storeu_pd(p, x86v::low128(v));
+        _mm_store_sd(p + 2, x86v::extract128<1>(v));
     }
 };
 #else
@@ -281,86 +280,88 @@ template <class C, bool Normals, class Index, bool Packed> struct lbs_columns {
 #if GYRO_BATCH_X86_LEVEL >= 3
 // AVX-512, float: one register per matrix (see the header comment), four vertices per step.
 struct lbs_avx512_f32 {
+    using reg = x86v::f32x16;
+    using mask = x86v::mask16;
     // The masked forms with an explicit source: GCC warns (-Wmaybe-uninitialized) about the
     // undefined source of the plain intrinsics. Same instructions.
-    template <int Imm> static __m512 lanes(__m512 a, __m512 b) noexcept {
-        return _mm512_mask_shuffle_f32x4(a, __mmask16(0xFFFF), a, b, Imm);
+    template <int Imm> static reg lanes(reg a, reg b) noexcept {
+        return x86v::mask_shuffle128<Imm>(a, mask(0xFFFF), a, b);
     }
-    static __m512 yzx(__m512 a) noexcept {
-        return _mm512_mask_permute_ps(a, __mmask16(0xFFFF), a, _MM_SHUFFLE(3, 0, 2, 1));
+    static reg yzx(reg a) noexcept {
+        return x86v::mask_permute<_MM_SHUFFLE(3, 0, 2, 1)>(a, mask(0xFFFF), a);
     }
-    static __m512 perm(__m512i i, __m512 a) noexcept {
-        return _mm512_mask_permutexvar_ps(a, __mmask16(0xFFFF), i, a);
+    static reg perm(x86v::i32x16 i, reg a) noexcept {
+        return x86v::mask_permutexvar(a, mask(0xFFFF), i, a);
     }
     // (px px px px py py py py pz pz pz pz 1 1 1 1) of vertex k of a block: lanes 3k, 3k+1, 3k+2
     // of the loaded positions, 16 (the first lane of `ones`) for the 1s.
-    static __m512i spread_index(int k) noexcept {
+    static x86v::i32x16 spread_index(int k) noexcept {
         const int a = 3 * k;
-        return _mm512_setr_epi32(a, a, a, a, a + 1, a + 1, a + 1, a + 1, a + 2, a + 2, a + 2, a + 2,
+        return x86v::setr_i32x16(a, a, a, a, a + 1, a + 1, a + 1, a + 1, a + 2, a + 2, a + 2, a + 2,
                                  16, 16, 16, 16);
     }
     // Sums the four 128-bit lanes of each of a, b, c, d: lane k of the result is d's, c's, ...
-    static __m512 lane_sums(__m512 a, __m512 b, __m512 c, __m512 d) noexcept {
-        const __m512 ab = _mm512_add_ps(lanes<_MM_SHUFFLE(2, 0, 2, 0)>(a, b),
-                                        lanes<_MM_SHUFFLE(3, 1, 3, 1)>(a, b));
-        const __m512 cd = _mm512_add_ps(lanes<_MM_SHUFFLE(2, 0, 2, 0)>(c, d),
-                                        lanes<_MM_SHUFFLE(3, 1, 3, 1)>(c, d));
+    static reg lane_sums(reg a, reg b, reg c, reg d) noexcept {
+        const reg ab =
+            x86v::add(lanes<_MM_SHUFFLE(2, 0, 2, 0)>(a, b), lanes<_MM_SHUFFLE(3, 1, 3, 1)>(a, b));
+        const reg cd =
+            x86v::add(lanes<_MM_SHUFFLE(2, 0, 2, 0)>(c, d), lanes<_MM_SHUFFLE(3, 1, 3, 1)>(c, d));
         // ab = a01 a23 b01 b23, cd likewise: lane sums a b c d.
-        return _mm512_add_ps(lanes<_MM_SHUFFLE(2, 0, 2, 0)>(ab, cd),
-                             lanes<_MM_SHUFFLE(3, 1, 3, 1)>(ab, cd));
+        return x86v::add(lanes<_MM_SHUFFLE(2, 0, 2, 0)>(ab, cd),
+                         lanes<_MM_SHUFFLE(3, 1, 3, 1)>(ab, cd));
     }
     // Lanes x y z of the four 128-bit lanes packed into the first 12 lanes (Rot: the source lanes
     // are y z x of a not yet rotated cross-product sum).
-    template <bool Rot> static __m512 pack3(__m512 v) noexcept {
-        const __m512i i =
-            Rot ? _mm512_setr_epi32(1, 2, 0, 5, 6, 4, 9, 10, 8, 13, 14, 12, 0, 0, 0, 0)
-                : _mm512_setr_epi32(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 0, 0, 0, 0);
+    template <bool Rot> static reg pack3(reg v) noexcept {
+        const x86v::i32x16 i =
+            Rot ? x86v::setr_i32x16(1, 2, 0, 5, 6, 4, 9, 10, 8, 13, 14, 12, 0, 0, 0, 0)
+                : x86v::setr_i32x16(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 0, 0, 0, 0);
         return perm(i, v);
     }
     template <bool Normals, class Index>
     static void block(const float* mats, const Index* j, const float* w, const float* p, float* out,
                       const float* nrm, float* out_nrm) noexcept {
-        const __m512 ones = _mm512_set1_ps(1.0f);
-        const __m512 pp = _mm512_maskz_loadu_ps(__mmask16(0x0FFF), p);
-        __m512 nn = _mm512_setzero_ps();
-        if constexpr (Normals) nn = _mm512_maskz_loadu_ps(__mmask16(0x0FFF), nrm);
-        __m512 pr[4], nr[4];
+        using x86v::set1_16f;
+        using x86v::setr_i32x16;
+        const reg ones = set1_16f(1.0f);
+        const reg pp = x86v::load512(p, mask(0x0FFF));
+        reg nn = x86v::zero_16f();
+        if constexpr (Normals) nn = x86v::load512(nrm, mask(0x0FFF));
+        reg pr[4], nr[4];
         for (int k = 0; k < 4; ++k) {
             const Index* jk = j + 4 * k;
             const float* wk = w + 4 * k;
-            __m512 a = _mm512_mul_ps(_mm512_set1_ps(wk[0]),
-                                     _mm512_loadu_ps(mats + 16 * static_cast<std::size_t>(jk[0])));
-            a = _mm512_fmadd_ps(_mm512_set1_ps(wk[1]),
-                                _mm512_loadu_ps(mats + 16 * static_cast<std::size_t>(jk[1])), a);
-            a = _mm512_fmadd_ps(_mm512_set1_ps(wk[2]),
-                                _mm512_loadu_ps(mats + 16 * static_cast<std::size_t>(jk[2])), a);
-            a = _mm512_fmadd_ps(_mm512_set1_ps(wk[3]),
-                                _mm512_loadu_ps(mats + 16 * static_cast<std::size_t>(jk[3])), a);
-            pr[k] = _mm512_mul_ps(a, _mm512_permutex2var_ps(pp, spread_index(k), ones));
+            reg a = x86v::mul(set1_16f(wk[0]),
+                              x86v::load512(mats + 16 * static_cast<std::size_t>(jk[0])));
+            a = x86v::fmadd(set1_16f(wk[1]),
+                            x86v::load512(mats + 16 * static_cast<std::size_t>(jk[1])), a);
+            a = x86v::fmadd(set1_16f(wk[2]),
+                            x86v::load512(mats + 16 * static_cast<std::size_t>(jk[2])), a);
+            a = x86v::fmadd(set1_16f(wk[3]),
+                            x86v::load512(mats + 16 * static_cast<std::size_t>(jk[3])), a);
+            pr[k] = x86v::mul(a, x86v::permutex2var(pp, spread_index(k), ones));
             if constexpr (Normals) {
                 // b = c1 c2 c0 ·, c = c2 c0 c1 ·: b × c lane-wise = c1×c2, c2×c0, c0×c1.
-                const __m512 b = lanes<_MM_SHUFFLE(3, 0, 2, 1)>(a, a);
-                const __m512 c = lanes<_MM_SHUFFLE(3, 1, 0, 2)>(a, a);
-                const __m512 by = yzx(b);
-                const __m512 cy = yzx(c);
-                const __m512 u = _mm512_fmsub_ps(b, cy, _mm512_mul_ps(by, c));
+                const reg b = lanes<_MM_SHUFFLE(3, 0, 2, 1)>(a, a);
+                const reg c = lanes<_MM_SHUFFLE(3, 1, 0, 2)>(a, a);
+                const reg by = yzx(b);
+                const reg cy = yzx(c);
+                const reg u = x86v::fmsub(b, cy, x86v::mul(by, c));
                 // × (nx×4, ny×4, nz×4); the fourth lane (c3 × c3) zeroed, whatever c3 holds.
-                nr[k] = _mm512_maskz_mul_ps(__mmask16(0x0FFF), u, perm(spread_index(k), nn));
+                nr[k] = x86v::maskz_mul(mask(0x0FFF), u, perm(spread_index(k), nn));
             }
         }
-        _mm512_mask_storeu_ps(out, __mmask16(0x0FFF),
-                              pack3<false>(lane_sums(pr[0], pr[1], pr[2], pr[3])));
+        x86v::store(out, mask(0x0FFF), pack3<false>(lane_sums(pr[0], pr[1], pr[2], pr[3])));
         if constexpr (Normals) {
-            const __m512 m = pack3<true>(lane_sums(nr[0], nr[1], nr[2], nr[3])); // x y z x y z …
-            const __m512 s = _mm512_mul_ps(m, m);
+            const reg m = pack3<true>(lane_sums(nr[0], nr[1], nr[2], nr[3])); // x y z x y z …
+            const reg s = x86v::mul(m, m);
             // x² + y² + z² of each vertex, in its three lanes.
-            const __m512i i0 = _mm512_setr_epi32(0, 0, 0, 3, 3, 3, 6, 6, 6, 9, 9, 9, 0, 0, 0, 0);
-            const __m512i i1 = _mm512_setr_epi32(1, 1, 1, 4, 4, 4, 7, 7, 7, 10, 10, 10, 0, 0, 0, 0);
-            const __m512i i2 = _mm512_setr_epi32(2, 2, 2, 5, 5, 5, 8, 8, 8, 11, 11, 11, 0, 0, 0, 0);
-            const __m512 len2 = _mm512_add_ps(_mm512_add_ps(perm(i0, s), perm(i1, s)), perm(i2, s));
-            const __m512 inv = _mm512_div_ps(_mm512_set1_ps(1.0f),
-                                             _mm512_mask_sqrt_ps(len2, __mmask16(0xFFFF), len2));
-            _mm512_mask_storeu_ps(out_nrm, __mmask16(0x0FFF), _mm512_mul_ps(m, inv));
+            const x86v::i32x16 i0 = setr_i32x16(0, 0, 0, 3, 3, 3, 6, 6, 6, 9, 9, 9, 0, 0, 0, 0);
+            const x86v::i32x16 i1 = setr_i32x16(1, 1, 1, 4, 4, 4, 7, 7, 7, 10, 10, 10, 0, 0, 0, 0);
+            const x86v::i32x16 i2 = setr_i32x16(2, 2, 2, 5, 5, 5, 8, 8, 8, 11, 11, 11, 0, 0, 0, 0);
+            const reg len2 = x86v::add(x86v::add(perm(i0, s), perm(i1, s)), perm(i2, s));
+            const reg inv = x86v::div(set1_16f(1.0f), x86v::mask_sqrt(len2, mask(0xFFFF), len2));
+            x86v::store(out_nrm, mask(0x0FFF), x86v::mul(m, inv));
         }
     }
 };
@@ -489,44 +490,43 @@ inline void skin_linear(const mat4<T>* joint_mats, std::size_t joint_count, cons
 
 #if GYRO_BATCH_X86_LEVEL >= 2
 struct dqs_avx2_f32 : avx2_f32 {
-    static reg add(reg a, reg b) noexcept { return _mm256_add_ps(a, b); }
-    static reg sub(reg a, reg b) noexcept { return _mm256_sub_ps(a, b); }
-    static reg div(reg a, reg b) noexcept { return _mm256_div_ps(a, b); }
+    static reg add(reg a, reg b) noexcept { return x86v::add(a, b); }
+    static reg sub(reg a, reg b) noexcept { return x86v::sub(a, b); }
+    static reg div(reg a, reg b) noexcept { return x86v::div(a, b); }
     static reg flip_if_negative(reg w, reg d) noexcept {
-        const reg neg = _mm256_cmp_ps(d, _mm256_setzero_ps(), _CMP_LT_OQ);
-        return _mm256_xor_ps(w, _mm256_and_ps(neg, _mm256_set1_ps(-0.0f)));
+        const reg neg = x86v::cmplt(d, x86v::zero_8f());
+        return x86v::bit_xor(w, x86v::bit_and(neg, x86v::set1_8f(-0.0f)));
     }
     template <class Row> GYRO_FORCEINLINE static void soa4(Row r, reg (&o)[4]) noexcept {
         reg a[4];
         for (std::size_t i = 0; i < 4; ++i)
-            a[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(r(i))),
-                                        _mm_loadu_ps(r(i + 4)), 1);
-        const reg t0 = _mm256_unpacklo_ps(a[0], a[1]), t1 = _mm256_unpacklo_ps(a[2], a[3]);
-        const reg t2 = _mm256_unpackhi_ps(a[0], a[1]), t3 = _mm256_unpackhi_ps(a[2], a[3]);
-        o[0] = _mm256_shuffle_ps(t0, t1, _MM_SHUFFLE(1, 0, 1, 0));
-        o[1] = _mm256_shuffle_ps(t0, t1, _MM_SHUFFLE(3, 2, 3, 2));
-        o[2] = _mm256_shuffle_ps(t2, t3, _MM_SHUFFLE(1, 0, 1, 0));
-        o[3] = _mm256_shuffle_ps(t2, t3, _MM_SHUFFLE(3, 2, 3, 2));
+            a[i] = x86v::load_halves(r(i), r(i + 4));
+        const reg t0 = x86v::unpacklo(a[0], a[1]), t1 = x86v::unpacklo(a[2], a[3]);
+        const reg t2 = x86v::unpackhi(a[0], a[1]), t3 = x86v::unpackhi(a[2], a[3]);
+        o[0] = x86v::shuffle<_MM_SHUFFLE(1, 0, 1, 0)>(t0, t1);
+        o[1] = x86v::shuffle<_MM_SHUFFLE(3, 2, 3, 2)>(t0, t1);
+        o[2] = x86v::shuffle<_MM_SHUFFLE(1, 0, 1, 0)>(t2, t3);
+        o[3] = x86v::shuffle<_MM_SHUFFLE(3, 2, 3, 2)>(t2, t3);
     }
 };
 struct dqs_avx2_f64 : avx2_f64 {
-    static reg add(reg a, reg b) noexcept { return _mm256_add_pd(a, b); }
-    static reg sub(reg a, reg b) noexcept { return _mm256_sub_pd(a, b); }
-    static reg div(reg a, reg b) noexcept { return _mm256_div_pd(a, b); }
+    static reg add(reg a, reg b) noexcept { return x86v::add(a, b); }
+    static reg sub(reg a, reg b) noexcept { return x86v::sub(a, b); }
+    static reg div(reg a, reg b) noexcept { return x86v::div(a, b); }
     static reg flip_if_negative(reg w, reg d) noexcept {
-        const reg neg = _mm256_cmp_pd(d, _mm256_setzero_pd(), _CMP_LT_OQ);
-        return _mm256_xor_pd(w, _mm256_and_pd(neg, _mm256_set1_pd(-0.0)));
+        const reg neg = x86v::cmplt(d, x86v::zero_4d());
+        return x86v::bit_xor(w, x86v::bit_and(neg, x86v::set1_4d(-0.0)));
     }
     static reg pair(const double* lo, const double* hi) noexcept {
-        return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(lo)), _mm_loadu_pd(hi), 1);
+        return x86v::load_halves(lo, hi);
     }
     template <class Row> GYRO_FORCEINLINE static void soa4(Row r, reg (&o)[4]) noexcept {
         const reg a = pair(r(0), r(2)), b = pair(r(1), r(3));                 // xy of 0 2, of 1 3
         const reg c = pair(r(0) + 2, r(2) + 2), d = pair(r(1) + 2, r(3) + 2); // zw
-        o[0] = _mm256_unpacklo_pd(a, b);
-        o[1] = _mm256_unpackhi_pd(a, b);
-        o[2] = _mm256_unpacklo_pd(c, d);
-        o[3] = _mm256_unpackhi_pd(c, d);
+        o[0] = x86v::unpacklo(a, b);
+        o[1] = x86v::unpackhi(a, b);
+        o[2] = x86v::unpacklo(c, d);
+        o[3] = x86v::unpackhi(c, d);
     }
 };
 #endif

@@ -380,8 +380,15 @@ using f64x8_u = double __attribute__((vector_size(64), aligned(1), may_alias));
 using i32x16_u = int __attribute__((vector_size(64), aligned(1), may_alias));
 using i64x8_u = long long __attribute__((vector_size(64), aligned(1), may_alias));
 /// The rounding argument of the builtins that take one: the current mode (_MM_FROUND_CUR_DIRECTION).
-/// (GCC declares the masks of those builtins as signed: the explicit casts below.)
+/// GCC declares the masks of those builtins as signed, clang as unsigned.
 inline constexpr int round_current = 4;
+#if defined(__clang__)
+using rmask16 = unsigned short;
+using rmask8 = unsigned char;
+#else
+using rmask16 = short;
+using rmask8 = char;
+#endif
 
 // Unaligned loads and stores (_mm512_loadu_ps, _mm512_storeu_ps, _mm512_loadu_si512, ...).
 GYRO_FORCEINLINE f32x16 load512(const float* p) noexcept {
@@ -456,7 +463,7 @@ GYRO_FORCEINLINE f32x16 div(f32x16 a, f32x16 b) noexcept { return a / b; }
 GYRO_FORCEINLINE f64x8 div(f64x8 a, f64x8 b) noexcept { return a / b; }
 /// a·b + c, a·b − c with one rounding (_mm512_fmadd_ps, _mm512_fmsub_ps; _pd).
 GYRO_FORCEINLINE f32x16 fmadd(f32x16 a, f32x16 b, f32x16 c) noexcept {
-    return __builtin_ia32_vfmaddps512_mask(a, b, c, static_cast<short>(-1), round_current);
+    return __builtin_ia32_vfmaddps512_mask(a, b, c, static_cast<rmask16>(-1), round_current);
 }
 GYRO_FORCEINLINE f64x8 fmadd(f64x8 a, f64x8 b, f64x8 c) noexcept {
     return __builtin_ia32_vfmaddpd512_mask(a, b, c, mask8(0xFF), round_current);
@@ -467,7 +474,7 @@ GYRO_FORCEINLINE f32x16 fmsub(f32x16 a, f32x16 b, f32x16 c) noexcept {
 }
 #else
 GYRO_FORCEINLINE f32x16 fmsub(f32x16 a, f32x16 b, f32x16 c) noexcept {
-    return __builtin_ia32_vfmsubps512_mask(a, b, c, static_cast<short>(-1), round_current);
+    return __builtin_ia32_vfmsubps512_mask(a, b, c, static_cast<rmask16>(-1), round_current);
 }
 #endif
 /// Lane i: a·b where bit i of k is set, else 0 (_mm512_maskz_mul_ps).
@@ -475,7 +482,7 @@ GYRO_FORCEINLINE f32x16 maskz_mul(mask16 k, f32x16 a, f32x16 b) noexcept {
 #if defined(__clang__)
     return __builtin_ia32_selectps_512(k, a * b, f32x16{});
 #else
-    return __builtin_ia32_mulps512_mask(a, b, f32x16{}, static_cast<short>(k), round_current);
+    return __builtin_ia32_mulps512_mask(a, b, f32x16{}, static_cast<rmask16>(k), round_current);
 #endif
 }
 /// Lane i: √a where bit i of k is set, else src (_mm512_mask_sqrt_ps, _pd).
@@ -483,14 +490,14 @@ GYRO_FORCEINLINE f32x16 mask_sqrt(f32x16 src, mask16 k, f32x16 a) noexcept {
 #if defined(__clang__)
     return __builtin_ia32_selectps_512(k, __builtin_ia32_sqrtps512(a, round_current), src);
 #else
-    return __builtin_ia32_sqrtps512_mask(a, src, static_cast<short>(k), round_current);
+    return __builtin_ia32_sqrtps512_mask(a, src, static_cast<rmask16>(k), round_current);
 #endif
 }
 GYRO_FORCEINLINE f64x8 mask_sqrt(f64x8 src, mask8 k, f64x8 a) noexcept {
 #if defined(__clang__)
     return __builtin_ia32_selectpd_512(k, __builtin_ia32_sqrtpd512(a, round_current), src);
 #else
-    return __builtin_ia32_sqrtpd512_mask(a, src, static_cast<char>(k), round_current);
+    return __builtin_ia32_sqrtpd512_mask(a, src, static_cast<rmask8>(k), round_current);
 #endif
 }
 /// Lane i from b where bit i of k is set, else from a (_mm512_mask_blend_ps, _pd).
@@ -558,8 +565,7 @@ GYRO_FORCEINLINE f64x8 mask_shuffle128(f64x8 src, mask8 k, f64x8 a, f64x8 b) noe
 }
 /// Where bit i of k is set, lane i of _mm512_permute_ps(a, Imm) (within each 128-bit lane), else
 /// src (_mm512_mask_permute_ps).
-template <int Imm>
-GYRO_FORCEINLINE f32x16 mask_permute(f32x16 src, mask16 k, f32x16 a) noexcept {
+template <int Imm> GYRO_FORCEINLINE f32x16 mask_permute(f32x16 src, mask16 k, f32x16 a) noexcept {
 #if defined(__clang__)
     return __builtin_ia32_selectps_512(k, __builtin_ia32_vpermilps512(a, Imm), src);
 #else
@@ -681,8 +687,7 @@ template <int Imm>
 GYRO_FORCEINLINE f64x8 mask_shuffle128(f64x8 src, mask8 k, f64x8 a, f64x8 b) noexcept {
     return _mm512_mask_shuffle_f64x2(src, k, a, b, Imm);
 }
-template <int Imm>
-GYRO_FORCEINLINE f32x16 mask_permute(f32x16 src, mask16 k, f32x16 a) noexcept {
+template <int Imm> GYRO_FORCEINLINE f32x16 mask_permute(f32x16 src, mask16 k, f32x16 a) noexcept {
     return _mm512_mask_permute_ps(src, k, a, Imm);
 }
 GYRO_FORCEINLINE mask16 test_mask(i32x16 a, i32x16 b) noexcept {
