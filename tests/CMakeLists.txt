@@ -145,8 +145,9 @@ endforeach()
 
 # batch_test.cpp once more per SIMD path of gyro/batch.hpp that this machine can run (the default
 # build above takes the baseline path, SSE2 on x86-64): scalar forced, -march=native (AVX-512 or
-# AVX2 here, NEON on ARM), and -march=native capped at AVX2. A binary whose instruction set the CPU
-# lacks skips its tests.
+# AVX2 here, NEON on ARM), -march=native capped at AVX2, and (x86) -march=native through the
+# intrinsics branch of detail/x86_vec.hpp. A binary whose instruction set the CPU lacks skips its
+# tests.
 if(TARGET batch_test)
     gyro_add_gtest(batch_test.cpp batch_scalar_test NO_PCH)
     target_compile_definitions(batch_scalar_test PRIVATE GYRO_BATCH_SCALAR)
@@ -166,6 +167,11 @@ if(TARGET batch_test)
                 gyro_add_gtest(batch_test.cpp batch_native_avx2_test NO_PCH)
                 target_compile_options(batch_native_avx2_test PRIVATE -march=native)
                 target_compile_definitions(batch_native_avx2_test PRIVATE GYRO_BATCH_NO_AVX512)
+                # The intrinsics branch of detail/x86_vec.hpp (other compilers' path), forced.
+                gyro_add_gtest(batch_test.cpp batch_native_intrinsics_test NO_PCH)
+                target_compile_options(batch_native_intrinsics_test PRIVATE -march=native)
+                target_compile_definitions(batch_native_intrinsics_test
+                                           PRIVATE GYRO_DETAIL_X86_VEC_INTRINSICS)
             endif()
         endif()
     endif()
