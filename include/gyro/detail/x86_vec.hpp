@@ -74,11 +74,13 @@ GYRO_FORCEINLINE f32x4 fmsub(f32x4 a, f32x4 b, f32x4 c) noexcept { return _mm_fm
 using f32x8 = float __attribute__((vector_size(32)));
 using f64x4 = double __attribute__((vector_size(32)));
 using i32x8 = int __attribute__((vector_size(32)));
-using f32x8_u = float __attribute__((vector_size(32), aligned(1), may_alias));
-using f64x4_u = double __attribute__((vector_size(32), aligned(1), may_alias));
-using i32x8_u = int __attribute__((vector_size(32), aligned(1), may_alias));
-using f32x4_u = float __attribute__((vector_size(16), aligned(1), may_alias));
-using f64x2_u = double __attribute__((vector_size(16), aligned(1), may_alias));
+// Unaligned, aliasing views for loads and stores (the attributes on the alias itself: clang does
+// not lower the alignment when aligned(1) comes with vector_size on the element type).
+using f32x8_u __attribute__((aligned(1), may_alias)) = f32x8;
+using f64x4_u __attribute__((aligned(1), may_alias)) = f64x4;
+using i32x8_u __attribute__((aligned(1), may_alias)) = i32x8;
+using f32x4_u __attribute__((aligned(1), may_alias)) = float __attribute__((vector_size(16)));
+using f64x2_u __attribute__((aligned(1), may_alias)) = double __attribute__((vector_size(16)));
 
 // Unaligned loads and stores (_mm256_loadu_ps, _mm256_storeu_ps, _mm256_loadu_si256, ...).
 GYRO_FORCEINLINE f32x8 load256(const float* p) noexcept {
@@ -375,10 +377,10 @@ using f32x16 = float __attribute__((vector_size(64)));
 using f64x8 = double __attribute__((vector_size(64)));
 using i32x16 = int __attribute__((vector_size(64)));
 using i64x8 = long long __attribute__((vector_size(64)));
-using f32x16_u = float __attribute__((vector_size(64), aligned(1), may_alias));
-using f64x8_u = double __attribute__((vector_size(64), aligned(1), may_alias));
-using i32x16_u = int __attribute__((vector_size(64), aligned(1), may_alias));
-using i64x8_u = long long __attribute__((vector_size(64), aligned(1), may_alias));
+using f32x16_u __attribute__((aligned(1), may_alias)) = f32x16;
+using f64x8_u __attribute__((aligned(1), may_alias)) = f64x8;
+using i32x16_u __attribute__((aligned(1), may_alias)) = i32x16;
+using i64x8_u __attribute__((aligned(1), may_alias)) = i64x8;
 /// The rounding argument of the builtins that take one: the current mode (_MM_FROUND_CUR_DIRECTION).
 /// GCC declares the masks of those builtins as signed, clang as unsigned.
 inline constexpr int round_current = 4;
