@@ -119,7 +119,7 @@ struct avx512_f32 {
         return count >= 16 ? mask(0xFFFF) : static_cast<mask>((1u << count) - 1u);
     }
     static reg load(const float* p, std::size_t count) noexcept {
-        return x86v::load512(p, first(count));
+        return x86v::maskz_load(first(count), p);
     }
     static void store(float* p, reg v, std::size_t count) noexcept {
         x86v::store(p, first(count), v);
@@ -178,7 +178,7 @@ struct avx512_f64 {
         return count >= 8 ? mask(0xFF) : static_cast<mask>((1u << count) - 1u);
     }
     static reg load(const double* p, std::size_t count) noexcept {
-        return x86v::load512(p, first(count));
+        return x86v::maskz_load(first(count), p);
     }
     static void store(double* p, reg v, std::size_t count) noexcept {
         x86v::store(p, first(count), v);
@@ -519,7 +519,7 @@ struct aos5_f32 {
     explicit aos5_f32(const mat3<float>& a) noexcept {
         using x86v::setr_i32x16;
         // Lanes repeat with period 3: build one period by permuting the 9 entries in a register.
-        const x86v::f32x16 e = x86v::load512(a.e, x86v::mask16(0x1FF));
+        const x86v::f32x16 e = x86v::maskz_load(x86v::mask16(0x1FF), a.e);
         // e[col * 3 + row]: D = M(c, c), U = M(c, c + 1), W = M(c, c + 2); lane 15 reads e[9] = 0.
         const x86v::mask16 all = 0xFFFF; // masked forms: see avx512_f32::permute
         d = x86v::mask_permutexvar(e, all,
@@ -543,10 +543,10 @@ struct aos5_f32 {
         constexpr x86v::mask16 k15 = 0x7FFF;
         std::size_t i = 0;
         for (; i + 5 <= n; i += 5, in += 15, out += 15)
-            x86v::store(out, k15, apply(x86v::load512(in, k15)));
+            x86v::store(out, k15, apply(x86v::maskz_load(k15, in)));
         if (i < n) {
             const auto k = static_cast<x86v::mask16>((1u << (3 * (n - i))) - 1u);
-            x86v::store(out, k, apply(x86v::load512(in, k)));
+            x86v::store(out, k, apply(x86v::maskz_load(k, in)));
         }
     }
 };

@@ -324,9 +324,9 @@ struct lbs_avx512_f32 {
         using x86v::set1_16f;
         using x86v::setr_i32x16;
         const reg ones = set1_16f(1.0f);
-        const reg pp = x86v::load512(p, mask(0x0FFF));
+        const reg pp = x86v::maskz_load(mask(0x0FFF), p);
         reg nn = x86v::zero_16f();
-        if constexpr (Normals) nn = x86v::load512(nrm, mask(0x0FFF));
+        if constexpr (Normals) nn = x86v::maskz_load(mask(0x0FFF), nrm);
         reg pr[4], nr[4];
         for (int k = 0; k < 4; ++k) {
             const Index* jk = j + 4 * k;
@@ -500,7 +500,7 @@ struct dqs_avx2_f32 : avx2_f32 {
     template <class Row> GYRO_FORCEINLINE static void soa4(Row r, reg (&o)[4]) noexcept {
         reg a[4];
         for (std::size_t i = 0; i < 4; ++i)
-            a[i] = x86v::load_halves(r(i), r(i + 4));
+            a[i] = x86v::combine(_mm_loadu_ps(r(i)), _mm_loadu_ps(r(i + 4)));
         const reg t0 = x86v::unpacklo(a[0], a[1]), t1 = x86v::unpacklo(a[2], a[3]);
         const reg t2 = x86v::unpackhi(a[0], a[1]), t3 = x86v::unpackhi(a[2], a[3]);
         o[0] = x86v::shuffle<_MM_SHUFFLE(1, 0, 1, 0)>(t0, t1);
@@ -518,7 +518,7 @@ struct dqs_avx2_f64 : avx2_f64 {
         return x86v::bit_xor(w, x86v::bit_and(neg, x86v::set1_4d(-0.0)));
     }
     static reg pair(const double* lo, const double* hi) noexcept {
-        return x86v::load_halves(lo, hi);
+        return x86v::combine(_mm_loadu_pd(lo), _mm_loadu_pd(hi));
     }
     template <class Row> GYRO_FORCEINLINE static void soa4(Row r, reg (&o)[4]) noexcept {
         const reg a = pair(r(0), r(2)), b = pair(r(1), r(3));                 // xy of 0 2, of 1 3

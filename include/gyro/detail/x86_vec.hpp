@@ -79,8 +79,6 @@ using i32x8 = int __attribute__((vector_size(32)));
 using f32x8_u __attribute__((aligned(1), may_alias)) = f32x8;
 using f64x4_u __attribute__((aligned(1), may_alias)) = f64x4;
 using i32x8_u __attribute__((aligned(1), may_alias)) = i32x8;
-using f32x4_u __attribute__((aligned(1), may_alias)) = float __attribute__((vector_size(16)));
-using f64x2_u __attribute__((aligned(1), may_alias)) = double __attribute__((vector_size(16)));
 
 // Unaligned loads and stores (_mm256_loadu_ps, _mm256_storeu_ps, _mm256_loadu_si256, ...).
 GYRO_FORCEINLINE f32x8 load256(const float* p) noexcept {
@@ -265,17 +263,13 @@ GYRO_FORCEINLINE f64x4 widen128(f64x2 a) noexcept {
     return __builtin_ia32_pd256_pd(a);
 #endif
 }
-/// Four scalars at lo in the low half, four at hi in the high half:
-/// _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(lo)), _mm_loadu_ps(hi), 1); _pd.
-GYRO_FORCEINLINE f32x8 load_halves(const float* lo, const float* hi) noexcept {
-    const f32x4 h = *reinterpret_cast<const f32x4_u*>(hi);
-    return __builtin_ia32_vinsertf128_ps256(widen128(f32x4(*reinterpret_cast<const f32x4_u*>(lo))),
-                                            h, 1);
+/// lo in the low half, hi in the high half:
+/// _mm256_insertf128_ps(_mm256_castps128_ps256(lo), hi, 1); _pd.
+GYRO_FORCEINLINE f32x8 combine(f32x4 lo, f32x4 hi) noexcept {
+    return __builtin_ia32_vinsertf128_ps256(widen128(lo), hi, 1);
 }
-GYRO_FORCEINLINE f64x4 load_halves(const double* lo, const double* hi) noexcept {
-    const f64x2 h = *reinterpret_cast<const f64x2_u*>(hi);
-    return __builtin_ia32_vinsertf128_pd256(widen128(f64x2(*reinterpret_cast<const f64x2_u*>(lo))),
-                                            h, 1);
+GYRO_FORCEINLINE f64x4 combine(f64x2 lo, f64x2 hi) noexcept {
+    return __builtin_ia32_vinsertf128_pd256(widen128(lo), hi, 1);
 }
 
 #else // intrinsics
@@ -359,11 +353,11 @@ template <int I> GYRO_FORCEINLINE f64x2 extract128(f64x4 a) noexcept {
 }
 GYRO_FORCEINLINE f32x8 widen128(f32x4 a) noexcept { return _mm256_castps128_ps256(a); }
 GYRO_FORCEINLINE f64x4 widen128(f64x2 a) noexcept { return _mm256_castpd128_pd256(a); }
-GYRO_FORCEINLINE f32x8 load_halves(const float* lo, const float* hi) noexcept {
-    return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(lo)), _mm_loadu_ps(hi), 1);
+GYRO_FORCEINLINE f32x8 combine(f32x4 lo, f32x4 hi) noexcept {
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(lo), hi, 1);
 }
-GYRO_FORCEINLINE f64x4 load_halves(const double* lo, const double* hi) noexcept {
-    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(lo)), _mm_loadu_pd(hi), 1);
+GYRO_FORCEINLINE f64x4 combine(f64x2 lo, f64x2 hi) noexcept {
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(lo), hi, 1);
 }
 #endif
 #endif // __AVX2__
@@ -409,10 +403,10 @@ GYRO_FORCEINLINE void store(float* p, f32x16 v) noexcept { *reinterpret_cast<f32
 GYRO_FORCEINLINE void store(double* p, f64x8 v) noexcept { *reinterpret_cast<f64x8_u*>(p) = v; }
 /// The lanes whose bit of k is set; the others read as zero and are not accessed
 /// (_mm512_maskz_loadu_ps, ..._pd).
-GYRO_FORCEINLINE f32x16 load512(const float* p, mask16 k) noexcept {
+GYRO_FORCEINLINE f32x16 maskz_load(mask16 k, const float* p) noexcept {
     return __builtin_ia32_loadups512_mask(p, f32x16{}, k);
 }
-GYRO_FORCEINLINE f64x8 load512(const double* p, mask8 k) noexcept {
+GYRO_FORCEINLINE f64x8 maskz_load(mask8 k, const double* p) noexcept {
     return __builtin_ia32_loadupd512_mask(p, f64x8{}, k);
 }
 /// Stores the lanes whose bit of k is set; nothing else is accessed (_mm512_mask_storeu_ps, _pd).
@@ -611,10 +605,10 @@ GYRO_FORCEINLINE __m512i load512(const int* p) noexcept { return _mm512_loadu_si
 GYRO_FORCEINLINE __m512i load512(const long long* p) noexcept { return _mm512_loadu_si512(p); }
 GYRO_FORCEINLINE void store(float* p, f32x16 v) noexcept { _mm512_storeu_ps(p, v); }
 GYRO_FORCEINLINE void store(double* p, f64x8 v) noexcept { _mm512_storeu_pd(p, v); }
-GYRO_FORCEINLINE f32x16 load512(const float* p, mask16 k) noexcept {
+GYRO_FORCEINLINE f32x16 maskz_load(mask16 k, const float* p) noexcept {
     return _mm512_maskz_loadu_ps(k, p);
 }
-GYRO_FORCEINLINE f64x8 load512(const double* p, mask8 k) noexcept {
+GYRO_FORCEINLINE f64x8 maskz_load(mask8 k, const double* p) noexcept {
     return _mm512_maskz_loadu_pd(k, p);
 }
 GYRO_FORCEINLINE void store(float* p, mask16 k, f32x16 v) noexcept {
