@@ -1,17 +1,18 @@
 // gyro/detail/x86_vec.hpp — the 128-bit FMA, 256-bit (AVX2) and 512-bit (AVX-512F) operations of
 // the x86 batch and skinning kernels (internal), without the intrinsics headers.
 //
-// Why: <immintrin.h> declares every x86 intrinsic; parsing it costs more than the rest of gyro
-// together, in every translation unit built with AVX2 or AVX-512 enabled. The kernels use a few
-// dozen of those operations. Under GCC and clang this header provides exactly those, as small
-// always-inline functions on the compilers' vector types (`float __attribute__((vector_size(32)))`
-// ...): arithmetic through the vector operators (which is what the intrinsics headers of both
-// compilers do for add, sub, mul and div), the rest through the compilers' __builtin_ia32_*
-// builtins, which exist without any header once the target feature is enabled. Each function
-// expands to the same builtin (or operator) as the intrinsic named in its comment, so the
-// generated instructions and results are those of the intrinsics. Other compilers (MSVC) get the
-// same functions implemented with the real intrinsics from <immintrin.h>; defining
-// GYRO_DETAIL_X86_VEC_INTRINSICS forces that branch under GCC and clang too (tests compile it).
+// Why: <immintrin.h> declares every x86 intrinsic, thousands of them, and every translation unit
+// that includes gyro with AVX2 or AVX-512 enabled would parse it; the kernels use a few dozen.
+// Under GCC and clang this header provides exactly those, as small always-inline functions on the
+// compilers' vector types (`float __attribute__((vector_size(32)))` ...): arithmetic through the
+// vector operators (which is what the intrinsics headers of both compilers do for add, sub, mul
+// and div), the rest through the compilers' __builtin_ia32_* builtins, which exist without any
+// header once the target feature is enabled. Each function expands to the same builtin (or
+// operator) as the intrinsic named in its comment, so the generated instructions and results are
+// those of the intrinsics. Other compilers (MSVC) get the same functions implemented with the real
+// intrinsics from <immintrin.h> (so do nvcc's and the classic Intel compiler's front ends, which
+// parse the host code themselves); defining GYRO_DETAIL_X86_VEC_INTRINSICS forces that branch
+// under GCC and clang too (a test build does).
 //
 // Contract:
 // - Only what the target enables is declared: the 256-bit part with __AVX2__, the 512-bit part
@@ -35,7 +36,9 @@
 
 #include <emmintrin.h>
 
-#if (defined(__GNUC__) || defined(__clang__)) && !defined(GYRO_DETAIL_X86_VEC_INTRINSICS)
+// (nvcc's and the classic Intel compiler's front ends parse host code themselves: intrinsics there.)
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__CUDACC__) &&                           \
+    !defined(__INTEL_COMPILER) && !defined(GYRO_DETAIL_X86_VEC_INTRINSICS)
 #define GYRO_DETAIL_X86_VEC_BUILTINS 1
 #else
 #include <immintrin.h>
