@@ -36,7 +36,7 @@
 
 #include <emmintrin.h>
 
-// (nvcc's and the classic Intel compiler's front ends parse host code themselves: intrinsics there.)
+// (nvcc's and the classic Intel compiler's front ends parse host code themselves: intrinsics.)
 #if (defined(__GNUC__) || defined(__clang__)) && !defined(__CUDACC__) &&                           \
     !defined(__INTEL_COMPILER) && !defined(GYRO_DETAIL_X86_VEC_INTRINSICS)
 #define GYRO_DETAIL_X86_VEC_BUILTINS 1
@@ -50,7 +50,7 @@ inline namespace GYRO_BATCH_ISA_NS { // see batch_isa.hpp
 using f32x4 = __m128;
 using f64x2 = __m128d;
 
-// ---- 128-bit fused multiply-add ------------------------------------------------------------------
+// ---- 128-bit fused multiply-add -----------------------------------------------------------------
 #if defined(__FMA__)
 #if defined(GYRO_DETAIL_X86_VEC_BUILTINS)
 /// a·b + c, one rounding (_mm_fmadd_ps).
@@ -71,7 +71,7 @@ GYRO_FORCEINLINE f32x4 fmsub(f32x4 a, f32x4 b, f32x4 c) noexcept { return _mm_fm
 #endif
 #endif
 
-// ---- 256-bit: AVX2 -------------------------------------------------------------------------------
+// ---- 256-bit: AVX2 ------------------------------------------------------------------------------
 #if defined(__AVX2__)
 #if defined(GYRO_DETAIL_X86_VEC_BUILTINS)
 using f32x8 = float __attribute__((vector_size(32)));
@@ -365,7 +365,7 @@ GYRO_FORCEINLINE f64x4 combine(f64x2 lo, f64x2 hi) noexcept {
 #endif
 #endif // __AVX2__
 
-// ---- 512-bit: AVX-512F ---------------------------------------------------------------------------
+// ---- 512-bit: AVX-512F --------------------------------------------------------------------------
 #if defined(__AVX512F__)
 using mask16 = unsigned short;
 using mask8 = unsigned char;
@@ -378,7 +378,8 @@ using f32x16_u __attribute__((aligned(1), may_alias)) = f32x16;
 using f64x8_u __attribute__((aligned(1), may_alias)) = f64x8;
 using i32x16_u __attribute__((aligned(1), may_alias)) = i32x16;
 using i64x8_u __attribute__((aligned(1), may_alias)) = i64x8;
-/// The rounding argument of the builtins that take one: the current mode (_MM_FROUND_CUR_DIRECTION).
+/// The rounding argument of the builtins that take one: the current mode
+/// (_MM_FROUND_CUR_DIRECTION).
 /// GCC declares the masks of those builtins as signed, clang as unsigned.
 inline constexpr int round_current = 4;
 #if defined(__clang__)
