@@ -15,6 +15,7 @@ gyro_umbrella / glm and gyro_quat / cmath, both raw and with the empty file's ti
 Python 3 standard library only.
 
     tools/compile_cost.py [--cxx g++] [--std c++17] [--repeat 15] [--json out.json]
+                          [--flags=-march=native]   (with '=': the value starts with '-')
 """
 import argparse
 import json
