@@ -244,8 +244,8 @@ template <class C, bool Normals, class Index, bool Packed> struct lbs_columns {
         C::store3(out + 3 * v, r, v < 3); // the fourth scalar: the next vertex's, stored later
     }
 
-    void operator()(const Index* joints4, const T* weights4, const T* pos, T* out, const T* nrm,
-                    T* out_nrm) const noexcept {
+    GYRO_FORCEINLINE void operator()(const Index* joints4, const T* weights4, const T* pos, T* out,
+                                     const T* nrm, T* out_nrm) const noexcept {
         // Written out (four calls, not a loop over register arrays: GCC -O2 keeps such loops,
         // with the registers in memory).
         reg a0, a1, a2, b0, b1, b2, c0, c1, c2, d0, d1, d2;
