@@ -50,6 +50,12 @@ public:
         if (raw_ == nullptr) throw std::bad_alloc();
         std::memset(raw_, 0, bytes);
         data_ = reinterpret_cast<T*>(raw_ + offset);
+#if defined(__clang__)
+        // The address escapes: otherwise clang treats the fresh allocation as unobservable and
+        // drops a timing loop's stores into it, ClobberMemory() notwithstanding. (Not for g++,
+        // which keeps the stores: its loops stay as the earlier releases measured them.)
+        benchmark::DoNotOptimize(data_);
+#endif
     }
     buffer(const buffer&) = delete;
     buffer& operator=(const buffer&) = delete;
