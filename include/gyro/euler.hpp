@@ -462,7 +462,7 @@ GYRO_HD constexpr euler_result<T> to_layout(euler_layout L, euler_angles<T> e) n
 // The public conversions, for a layout known at compile time or at run time: widen to the working
 // precision, convert, round once to T. Always inlined, so that a layout known at compile time
 // folds away (g++ -O2 left these out of line, taking the layout at run time); the run-time
-// conventions below call them from one out-of-line function each.
+// conventions below switch over the compile-time ones.
 // Euler → quaternion for float: the cosines and sines in float (each within half an ulp of the
 // float half angle, which is exact), every product and sum in double, one rounding at the end —
 // as accurate as the whole evaluation in double, which keeps the quat → angles → quat round trip
@@ -526,9 +526,10 @@ to_euler_in(euler_layout L, const mat3<T>& m) noexcept {
 
 } // namespace detail
 
-// The run-time-convention functions switch over the 24 compile-time ones, so that both give the
-// same bits even where the compiler contracts multiply-adds differently for a layout it knows
-// (each case is the compile-time function itself). The list of cases, one line per convention:
+// The run-time-convention functions switch over the 24 compile-time ones, so that both run the
+// same inlined code, with the layout folded: the same bits without FMA contraction (with it, within
+// a rounding: the compiler may fuse a product in one inlined copy and not in another). The list
+// of cases, one line per convention:
 #define GYRO_DETAIL_EULER_SWITCH(call)                                                             \
     case euler_convention::intrinsic_xyz:                                                          \
         return call(euler_convention::intrinsic_xyz);                                              \
