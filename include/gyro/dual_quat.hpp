@@ -65,8 +65,8 @@ template <class T>
 }
 /// The dual-quaternion product (r_a r_b, r_a d_b + d_a r_b): as motions, b first, then a.
 template <class T>
-[[nodiscard]] GYRO_HD GYRO_FORCEINLINE constexpr dual_quat<T>
-operator*(const dual_quat<T>& a, const dual_quat<T>& b) noexcept {
+[[nodiscard]] GYRO_HD constexpr dual_quat<T> operator*(const dual_quat<T>& a,
+                                                       const dual_quat<T>& b) noexcept {
     return dual_quat<T>::from_real_dual(a.real * b.real, a.real * b.dual + a.dual * b.real);
 }
 template <class T>

@@ -176,8 +176,7 @@ template <class T> [[nodiscard]] GYRO_HD constexpr T norm_squared(quat<T> q) noe
 }
 /// ‖q‖, the Euclidean length, without overflow or underflow. NaN if a component is NaN, else +∞
 /// if one is infinite.
-template <class T>
-[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH T norm(quat<T> q) noexcept {
+template <class T> [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH T norm(quat<T> q) noexcept {
     const T s = dot(q, q);
     return detail::is_safe_square_sum(s) ? detail::sqrt(s)
                                          : detail::scaled_norm(q.w, q.x, q.y, q.z);

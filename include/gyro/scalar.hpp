@@ -280,7 +280,7 @@ inline constexpr T norm_scale_down_v = exp2_int<T>(-(std::numeric_limits<T>::max
 /// the slow path of length()/norm(); the fast path is sqrt of the plain sum of squares when that
 /// sum is safe.
 template <class T, class... Ts>
-GYRO_HD GYRO_COLD GYRO_CONSTEXPR_MATH T scaled_norm(T first, Ts... rest) noexcept {
+GYRO_HD GYRO_CONSTEXPR_MATH T scaled_norm(T first, Ts... rest) noexcept {
     T s = square(first);
     ((s = s + square(rest)), ...);
     // All zero: return the (zero) sum of squares itself rather than sqrt(0), so a derivative-carrying

@@ -194,8 +194,10 @@ template <class T> [[nodiscard]] GYRO_HD constexpr T length_squared(vec3<T> a) n
 }
 /// ‖a‖ without overflow or underflow (huge or denormal components give the right length, to
 /// about 1 ulp). NaN if a component is NaN, else +∞ if one is infinite.
-template <class T>
-[[nodiscard]] GYRO_HD GYRO_FORCEINLINE GYRO_CONSTEXPR_MATH T length(vec3<T> a) noexcept {
+// Not forced inline (unlike the vec2 one): left to the compiler, which keeps it out of line, so
+// that every caller gets the same bits under FMA contraction too — a rotation vector's huge norm
+// magnifies an ulp of it (rotation(v) and from_rotation_vector(v) agree because of it).
+template <class T> [[nodiscard]] GYRO_HD GYRO_CONSTEXPR_MATH T length(vec3<T> a) noexcept {
     const T s = dot(a, a);
     return detail::is_safe_square_sum(s) ? detail::sqrt(s) : detail::scaled_norm(a.x, a.y, a.z);
 }
