@@ -89,6 +89,27 @@ TYPED_TEST(AxisAngle, to_quat_is_canonical_and_within_target_per_component) {
     EXPECT_TRUE(st.within(1.5)) << st.summary();
 }
 
+// from_axis_angle takes ‖axis‖² within 8ε of 1 without a square root (1/‖axis‖ = 1 − d/2): axes
+// scaled by 1 + jε/4 put ‖axis‖² on both sides of that switch, and both paths keep the bound.
+TYPED_TEST(AxisAngle, from_axis_angle_of_nearly_unit_axes_is_within_target_on_both_paths) {
+    using T = TypeParam;
+    if (!have_reference<T>) GTEST_SKIP() << "no reference precision above long double";
+    auto st = make_stats<T>("from_axis_angle(nearly unit axis) components");
+    const auto axes = random_unit_vectors<T>(200, 111);
+    const auto angles = random_scalars<T>(200, -12.6L, 12.6L, 112);
+    for (std::size_t i = 0; i < axes.size(); ++i)
+        for (int j = -48; j <= 48; ++j) {
+            const T k = T(1) + T(j) * (epsilon<T>() / T(4));
+            const vec3<T> a = k * axes[i];
+            // (canonical: the reference takes w ≥ 0; from_axis_angle keeps cos(θ/2)'s sign)
+            const quat<T> q = gyro::detail::canonical(quat<T>::from_axis_angle(a, angles[i]));
+            st.add(component_error(q, ref_axis_angle_quat(promote(a), promote(angles[i]))),
+                   [&] { return describe(a) + " " + describe(angles[i]); });
+        }
+    st.print();
+    EXPECT_TRUE(st.within(1.5)) << st.summary();
+}
+
 TYPED_TEST(AxisAngle, to_quat_is_from_axis_angle_up_to_the_sign) {
     using T = TypeParam;
     const auto axes = random_unit_vectors<T>(1000, 103);

@@ -463,8 +463,6 @@ TYPED_TEST(Euler, at_gimbal_lock_the_rotation_depends_on_the_documented_sum_or_d
 TYPED_TEST(Euler, compile_time_and_run_time_conventions_agree_bit_for_bit) {
     using T = TypeParam;
     const T tq = tol<T>(4), ta = tol<T>(16) * gyro::pi<T>;
-    // The angles as a vec3, which the comparison can describe.
-    const auto v = [](euler_angles<T> e) { return gyro::vec3<T>{e.first, e.second, e.third}; };
     const std::vector<quat<T>> qs = random_unit_quats<T>(50, 900);
     for_each_convention_ct([&](auto cc) {
         constexpr euler_convention C = decltype(cc)::value;
@@ -473,24 +471,24 @@ TYPED_TEST(Euler, compile_time_and_run_time_conventions_agree_bit_for_bit) {
             EXPECT_TRUE(
                 same_bits_up_to_contraction(gyro::to_matrix<C>(e), gyro::to_matrix(e, C), tq));
             const euler_angles<T> prev{e.first + T(6), -e.second, e.third - T(3)};
-            EXPECT_TRUE(same_bits_up_to_contraction(v(gyro::nearest_euler<C>(e, prev)),
-                                                    v(gyro::nearest_euler(e, prev, C)), ta));
+            EXPECT_TRUE(same_bits_up_to_contraction(gyro::nearest_euler<C>(e, prev),
+                                                    gyro::nearest_euler(e, prev, C), ta));
         }
         for (const quat<T>& q : qs) {
             const mat3<T> m = gyro::to_matrix(q);
             EXPECT_TRUE(
-                same_bits_up_to_contraction(v(gyro::to_euler<C>(q)), v(gyro::to_euler(q, C)), ta));
+                same_bits_up_to_contraction(gyro::to_euler<C>(q), gyro::to_euler(q, C), ta));
             EXPECT_TRUE(
-                same_bits_up_to_contraction(v(gyro::to_euler<C>(m)), v(gyro::to_euler(m, C)), ta));
+                same_bits_up_to_contraction(gyro::to_euler<C>(m), gyro::to_euler(m, C), ta));
             EXPECT_TRUE(same_bits_up_to_contraction(gyro::gimbal_lock_distance<C>(q),
                                                     gyro::gimbal_lock_distance(q, C), ta));
             EXPECT_TRUE(same_bits_up_to_contraction(gyro::gimbal_lock_distance<C>(m),
                                                     gyro::gimbal_lock_distance(m, C), ta));
             const euler_angles<T> prev{T(1), T(2), T(3)};
-            EXPECT_TRUE(same_bits_up_to_contraction(v(gyro::nearest_euler<C>(q, prev)),
-                                                    v(gyro::nearest_euler(q, prev, C)), ta));
-            EXPECT_TRUE(same_bits_up_to_contraction(v(gyro::nearest_euler<C>(m, prev)),
-                                                    v(gyro::nearest_euler(m, prev, C)), ta));
+            EXPECT_TRUE(same_bits_up_to_contraction(gyro::nearest_euler<C>(q, prev),
+                                                    gyro::nearest_euler(q, prev, C), ta));
+            EXPECT_TRUE(same_bits_up_to_contraction(gyro::nearest_euler<C>(m, prev),
+                                                    gyro::nearest_euler(m, prev, C), ta));
         }
     });
 }

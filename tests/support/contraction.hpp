@@ -73,9 +73,14 @@ template <class X, class T>
         const bool finite = std::isfinite(pa[i]) && std::isfinite(pb[i]);
         const bool ok = fp_contraction && finite ? std::fabs(pa[i] - pb[i]) <= tolerance
                                                  : same_scalar(pa[i], pb[i]);
-        if (!ok)
-            return ::testing::AssertionFailure()
-                   << describe(a) << " vs " << describe(b) << " differ in component " << i;
+        if (!ok) {
+            // Component by component, so that any type with parts() can be described.
+            ::testing::AssertionResult r = ::testing::AssertionFailure();
+            r << "component " << i << " differs:";
+            for (std::size_t j = 0; j < pa.size(); ++j)
+                r << (j == 0 ? " (" : ", ") << describe(pa[j]) << " vs " << describe(pb[j]);
+            return r << ")";
+        }
     }
     return ::testing::AssertionSuccess();
 }
